@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(qsddre VERSION 0.1.0 LANGUAGES C CXX)
+
+# qsddre: finite-horizon, state-dependent Riccati control toolkit.
+# Dependency direction (DESIGN.md section 1): experiments -> models -> solvers.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(QSDDRE_WERROR "Treat compiler warnings in project code as errors (CI)" OFF)
+option(QSDDRE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(QSDDRE_BUILD_BENCH "Build the Google Benchmark suites" ON)
+option(QSDDRE_BUILD_EXPERIMENTS "Build the experiment binaries" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(LAPACK REQUIRED)
+
+# Warning flags for project targets only (never for third-party headers,
+# which are included as SYSTEM through their imported targets).
+add_library(qsddre_warnings INTERFACE)
+target_compile_options(qsddre_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${QSDDRE_WERROR}>:-Werror>)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+add_subdirectory(solvers)
+add_subdirectory(models)
+add_subdirectory(experiments)
+
+if(QSDDRE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(QSDDRE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- installation and package export (find_package(qsddre)) ----
+install(TARGETS qsddre_solvers qsddre_models qsddre_experiments qsddre_warnings
+  EXPORT qsddreTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY solvers models experiments
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/qsddre
+  FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT qsddreTargets NAMESPACE qsddre:: FILE qsddreTargets.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre)
+configure_package_config_file(cmake/qsddreConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/qsddreConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/qsddreConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/qsddreConfig.cmake
+  ${PROJECT_BINARY_DIR}/qsddreConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre)

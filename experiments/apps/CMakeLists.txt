@@ -1,0 +1,1 @@
+# experiment binaries: one small main() each

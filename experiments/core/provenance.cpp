@@ -1,0 +1,57 @@
+#include "experiments/core/provenance.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <sstream>
+
+#ifndef QSDDRE_GIT_REVISION
+#define QSDDRE_GIT_REVISION "unknown"
+#endif
+#ifndef QSDDRE_BUILD_TYPE
+#define QSDDRE_BUILD_TYPE "unknown"
+#endif
+#ifndef QSDDRE_CXX_FLAGS
+#define QSDDRE_CXX_FLAGS ""
+#endif
+
+namespace qsddre::experiments {
+namespace {
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+          out += buf;
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string provenance_json(const Provenance& p) {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::ostringstream os;
+  os << "{\n  \"experiment\": " << json_string(p.experiment) << ",\n"
+     << "  \"git_revision\": " << json_string(QSDDRE_GIT_REVISION) << ",\n"
+     << "  \"build_type\": " << json_string(QSDDRE_BUILD_TYPE) << ",\n"
+     << "  \"compiler\": " << json_string(std::string("g++ ") + __VERSION__) << ",\n"
+     << "  \"cxx_flags\": " << json_string(QSDDRE_CXX_FLAGS) << ",\n"
+     << "  \"command_line\": [";
+  for (size_t i = 0; i < p.command_line.size(); ++i) os << (i ? ", " : "") << json_string(p.command_line[i]);
+  os << "],\n  \"seed\": " << p.seed << ",\n  \"date_utc\": " << json_string(date) << "\n}\n";
+  return os.str();
+}
+
+}  // namespace qsddre::experiments

@@ -1,0 +1,1 @@
+# controllers (models/control): added with the controllers issue

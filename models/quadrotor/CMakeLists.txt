@@ -1,0 +1,2 @@
+target_sources(qsddre_models PRIVATE
+  parameters.cpp)

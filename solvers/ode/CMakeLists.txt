@@ -1,0 +1,2 @@
+target_sources(qsddre_solvers PRIVATE
+  integrator.cpp)

@@ -1,0 +1,153 @@
+// Validation and result checks shared by every finite-horizon Riccati solver.
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
+namespace qsddre::riccati {
+
+std::string_view to_string(RiccatiStatus status) {
+  switch (status) {
+    case RiccatiStatus::Success: return "success";
+    case RiccatiStatus::NonFiniteInput: return "non-finite-input";
+    case RiccatiStatus::DimensionMismatch: return "dimension-mismatch";
+    case RiccatiStatus::RNotPositiveDefinite: return "r-not-positive-definite";
+    case RiccatiStatus::QNotSymmetricPsd: return "q-not-symmetric-psd";
+    case RiccatiStatus::FNotSymmetricPsd: return "f-not-symmetric-psd";
+    case RiccatiStatus::NegativeHorizon: return "negative-horizon";
+    case RiccatiStatus::HamiltonianImaginaryAxis: return "hamiltonian-imaginary-axis";
+    case RiccatiStatus::NoStabilizingSolution: return "no-stabilizing-solution";
+    case RiccatiStatus::SingularTerminalDifference: return "singular-terminal-difference";
+    case RiccatiStatus::ExponentialOverflow: return "exponential-overflow";
+    case RiccatiStatus::NotConverged: return "not-converged";
+    case RiccatiStatus::IntegratorFailure: return "integrator-failure";
+    case RiccatiStatus::LossOfSymmetry: return "loss-of-symmetry";
+    case RiccatiStatus::LossOfDefiniteness: return "loss-of-definiteness";
+    case RiccatiStatus::InaccurateResult: return "inaccurate-result";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Symmetry is judged relative to the matrix's own size: ||X - X^T||_F <=
+// tol * max(1, ||X||_F), with tol = 1e3 eps for inputs (a user's hand-typed
+// matrix is exactly symmetric or it is a mistake) and 1e-8 for results
+// (solvers symmetrise; an asymmetry this large means the method lost it).
+template <class Mat>
+double relative_asymmetry(const Mat& X) {
+  return (X - X.transpose()).norm() / std::max(1.0, X.norm());
+}
+
+template <class Mat>
+double min_symmetric_eigenvalue(const Mat& X) {
+  using Plain = Eigen::Matrix<double, Mat::RowsAtCompileTime, Mat::ColsAtCompileTime>;
+  Eigen::SelfAdjointEigenSolver<Plain> eig(Plain(0.5 * (X + X.transpose())), Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().minCoeff();
+}
+
+template <class Mat>
+bool all_finite(const Mat& X) {
+  return X.allFinite();
+}
+
+std::string fmt(double value) {
+  std::ostringstream os;
+  os.precision(6);
+  os << value;
+  return os.str();
+}
+
+constexpr double kInputSymmetryTolerance = 1e3 * std::numeric_limits<double>::epsilon();
+constexpr double kResultSymmetryTolerance = 1e-8;
+// PSD check: min eigenvalue >= -tol * max(1, ||X||); 1e-10 leaves room for
+// rounding in symmetrised products at the sizes used (n <= 48).
+constexpr double kPsdTolerance = 1e-10;
+
+template <int N, int M>
+bool validate(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
+  auto fail = [&r](RiccatiStatus s, std::string msg) {
+    r.status = s;
+    r.message = std::move(msg);
+    return false;
+  };
+  const auto n = p.A.rows();
+  if (p.A.cols() != n || p.B.rows() != n || p.Q.rows() != n || p.Q.cols() != n || p.F.rows() != n ||
+      p.F.cols() != n || p.R.rows() != p.B.cols() || p.R.cols() != p.B.cols() || n == 0 || p.B.cols() == 0) {
+    std::ostringstream os;
+    os << "dimension mismatch: A is " << p.A.rows() << "x" << p.A.cols() << ", B " << p.B.rows() << "x"
+       << p.B.cols() << ", Q " << p.Q.rows() << "x" << p.Q.cols() << ", R " << p.R.rows() << "x" << p.R.cols()
+       << ", F " << p.F.rows() << "x" << p.F.cols() << " (need A, Q, F n x n, B n x m, R m x m, n, m >= 1)";
+    return fail(RiccatiStatus::DimensionMismatch, os.str());
+  }
+  if (!std::isfinite(horizon_s)) return fail(RiccatiStatus::NonFiniteInput, "horizon_s is " + fmt(horizon_s));
+  if (horizon_s < 0.0)
+    return fail(RiccatiStatus::NegativeHorizon, "horizon_s = " + fmt(horizon_s) + " is negative (need tf - t >= 0)");
+  const char* names[] = {"A", "B", "Q", "R", "F"};
+  const bool finite[] = {all_finite(p.A), all_finite(p.B), all_finite(p.Q), all_finite(p.R), all_finite(p.F)};
+  for (int i = 0; i < 5; ++i)
+    if (!finite[i]) return fail(RiccatiStatus::NonFiniteInput, std::string(names[i]) + " has a non-finite entry");
+  if (relative_asymmetry(p.R) > kInputSymmetryTolerance)
+    return fail(RiccatiStatus::RNotPositiveDefinite,
+                "R is not symmetric: ||R - R^T||_F / ||R||_F = " + fmt(relative_asymmetry(p.R)));
+  Eigen::LLT<Eigen::Matrix<double, M, M>> llt(p.R);
+  if (llt.info() != Eigen::Success)
+    return fail(RiccatiStatus::RNotPositiveDefinite,
+                "R is not positive definite: min eigenvalue " + fmt(min_symmetric_eigenvalue(p.R)));
+  auto check_psd = [&](const Eigen::Matrix<double, N, N>& X, const char* name, RiccatiStatus s) {
+    const double asym = relative_asymmetry(X);
+    if (asym > kInputSymmetryTolerance)
+      return fail(s, std::string(name) + " is not symmetric: ||X - X^T||_F / ||X||_F = " + fmt(asym));
+    const double lmin = min_symmetric_eigenvalue(X);
+    if (lmin < -kPsdTolerance * std::max(1.0, X.norm()))
+      return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + fmt(lmin));
+    return true;
+  };
+  return check_psd(p.Q, "Q", RiccatiStatus::QNotSymmetricPsd) &&
+         check_psd(p.F, "F", RiccatiStatus::FNotSymmetricPsd);
+}
+
+template <int N>
+void check_result(RiccatiResult<N>& r) {
+  if (!r.ok()) return;
+  if (!r.K.allFinite()) {
+    r.status = RiccatiStatus::ExponentialOverflow;
+    r.message = "K has a non-finite entry";
+    return;
+  }
+  const double asym = relative_asymmetry(r.K);
+  if (asym > kResultSymmetryTolerance) {
+    r.status = RiccatiStatus::LossOfSymmetry;
+    r.message = "K lost symmetry: ||K - K^T||_F / ||K||_F = " + fmt(asym);
+    return;
+  }
+  const double lmin = min_symmetric_eigenvalue(r.K);
+  if (lmin < -1e-8 * std::max(1.0, r.K.norm())) {
+    r.status = RiccatiStatus::LossOfDefiniteness;
+    r.message = "K lost definiteness: min eigenvalue " + fmt(lmin);
+  }
+}
+
+}  // namespace
+
+template <int N, int M>
+typename FiniteHorizonRiccatiSolver<N, M>::Result FiniteHorizonRiccatiSolver<N, M>::solve(const Problem& problem,
+                                                                                          double horizon_s) {
+  Result result;
+  ++counters_.calls;
+  if (validate(problem, horizon_s, result)) {
+    do_solve(problem, horizon_s, result);
+    check_result(result);
+  }
+  if (!result.ok()) ++counters_.failures;
+  if (result.diagnostics.warm_started) ++counters_.warm_starts;
+  if (result.diagnostics.fell_back) ++counters_.fallbacks;
+  return result;
+}
+
+template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+template class FiniteHorizonRiccatiSolver<6, 3>;
+
+}  // namespace qsddre::riccati

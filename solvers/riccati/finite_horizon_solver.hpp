@@ -1,0 +1,148 @@
+#pragma once
+// The finite-horizon Riccati plug point (DESIGN.md section 2).
+//
+// Input: a frozen problem (A, B, Q, R, F) and a horizon tau = tf - t >= 0.
+// Output: the symmetric K(t) of the differential Riccati equation
+//
+//     -dK/dt = Q + K A + A^T K - K B R^-1 B^T K,   K(tf) = F      (paper Eq. 15)
+//
+// with a status, diagnostics the solver computed itself, and counters.
+// The gain is G = R^-1 B^T K and the control u = -G x (paper Eq. 14).
+//
+// Shape: one public non-virtual entry point solve() that validates the problem
+// once and calls the protected virtual do_solve(). Two instantiations are
+// compiled: Dynamic x Dynamic (any n, m) and 6 x 3 (the quadrotor subsystems,
+// allocation-free). Numerical outcomes are statuses; a solver never returns a
+// non-finite K with a success status.
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "solvers/common/registry.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+struct RiccatiProblem {
+  Eigen::Matrix<double, N, N> A;  ///< state matrix (frozen SDC A(x))
+  Eigen::Matrix<double, N, M> B;  ///< input matrix
+  Eigen::Matrix<double, N, N> Q;  ///< state weight, symmetric positive semidefinite
+  Eigen::Matrix<double, M, M> R;  ///< input weight, symmetric positive definite
+  Eigen::Matrix<double, N, N> F;  ///< terminal weight K(tf), symmetric positive semidefinite
+};
+
+enum class RiccatiStatus {
+  Success,
+  NonFiniteInput,          ///< NaN/Inf in A, B, Q, R, F or the horizon
+  DimensionMismatch,       ///< shapes of A, B, Q, R, F disagree
+  RNotPositiveDefinite,
+  QNotSymmetricPsd,
+  FNotSymmetricPsd,
+  NegativeHorizon,
+  HamiltonianImaginaryAxis,  ///< eigenvalue of the Hamiltonian within tolerance of the imaginary axis
+  NoStabilizingSolution,     ///< CARE root does not exist / basis U11 singular
+  SingularTerminalDifference,///< F - K_ss singular (closed form)
+  ExponentialOverflow,       ///< exp(.) overflowed or grew past what double can resolve
+  NotConverged,              ///< iteration (Newton) or integrator did not converge
+  IntegratorFailure,         ///< backward integration failed (message carries the integrator's)
+  LossOfSymmetry,            ///< result not symmetric to tolerance
+  LossOfDefiniteness,        ///< result not positive semidefinite to tolerance
+  InaccurateResult,          ///< own accuracy signal (residual, error estimate) too large
+};
+
+[[nodiscard]] std::string_view to_string(RiccatiStatus status);
+
+/// What a solver computed about its own answer (NaN = not applicable).
+struct RiccatiDiagnostics {
+  double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< DRE (or CARE) residual, relative
+  double care_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< conditioning of the inverted basis
+  double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
+  double exponential_norm = std::numeric_limits<double>::quiet_NaN();   ///< ||exp(.)|| growth signal
+  double error_estimate = std::numeric_limits<double>::quiet_NaN();     ///< integrators' own estimate
+  int iterations = 0;       ///< Newton iterations, sub-intervals, or integrator steps
+  long rhs_evaluations = 0; ///< backward-integration solvers
+  bool warm_started = false;
+  bool fell_back = false;   ///< warm start / Newton fell back to the cold Schur path
+};
+
+template <int N>
+struct RiccatiResult {
+  RiccatiStatus status = RiccatiStatus::Success;
+  Eigen::Matrix<double, N, N> K;
+  RiccatiDiagnostics diagnostics;
+  std::string message;  ///< empty on success; names the quantity and its value otherwise
+  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+};
+
+/// Counters accumulated over the life of a solver object.
+struct RiccatiCounters {
+  long calls = 0;
+  long failures = 0;
+  long warm_starts = 0;
+  long fallbacks = 0;
+};
+
+enum class CareMethod { Schur, Newton };
+enum class WarmStart { Off, On };
+enum class RootSign { Stabilizing, AntiStabilizing };
+
+/// Options shared by every registered solver; each uses what applies to it.
+struct RiccatiSolverOptions {
+  CareMethod care_method = CareMethod::Schur;
+  WarmStart warm_start = WarmStart::On;
+  double imaginary_axis_tolerance = 1e-10;  ///< relative to ||H||
+  // backward-* solvers
+  double max_step_s = 1e-3;            ///< backward-rk4: maximum step in tau
+  double relative_tolerance = 1e-10;   ///< backward-cvode rtol
+  double absolute_tolerance = 1e-12;   ///< backward-cvode atol
+  // state-transition-stepped
+  double subinterval_s = 0.0;          ///< 0 = chosen from the Hamiltonian's spectrum
+};
+
+template <int N, int M>
+class FiniteHorizonRiccatiSolver {
+ public:
+  using Problem = RiccatiProblem<N, M>;
+  using Result = RiccatiResult<N>;
+
+  virtual ~FiniteHorizonRiccatiSolver() = default;
+
+  /// K(tf - horizon_s). Validates the problem (finite entries, shapes,
+  /// R > 0, Q and F symmetric PSD, horizon >= 0) and returns a failure status
+  /// naming the problem if it is unusable; otherwise calls do_solve and
+  /// checks the result is finite, symmetric and PSD.
+  Result solve(const Problem& problem, double horizon_s);
+
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  [[nodiscard]] const RiccatiCounters& counters() const { return counters_; }
+  /// Forgets warm-start state (the next call is cold).
+  virtual void reset() {}
+
+ protected:
+  /// Called with a validated problem; fills result.K, diagnostics and status.
+  virtual void do_solve(const Problem& problem, double horizon_s, Result& result) = 0;
+  RiccatiCounters counters_;
+};
+
+template <int N, int M>
+using RiccatiSolverRegistry = Registry<FiniteHorizonRiccatiSolver<N, M>, RiccatiSolverOptions>;
+
+/// The registry with every built-in solver already added; add() your own.
+template <int N, int M>
+RiccatiSolverRegistry<N, M>& riccati_solver_registry();
+
+using DynamicRiccatiSolver = FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+using SubsystemRiccatiSolver = FiniteHorizonRiccatiSolver<6, 3>;  ///< quadrotor subsystems
+using DynamicProblem = RiccatiProblem<Eigen::Dynamic, Eigen::Dynamic>;
+using SubsystemProblem = RiccatiProblem<6, 3>;
+
+extern template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+extern template class FiniteHorizonRiccatiSolver<6, 3>;
+extern template RiccatiSolverRegistry<Eigen::Dynamic, Eigen::Dynamic>& riccati_solver_registry();
+extern template RiccatiSolverRegistry<6, 3>& riccati_solver_registry();
+
+}  // namespace qsddre::riccati

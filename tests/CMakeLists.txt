@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# qsddre_add_test(NAME SOURCES... [LIBS ...]): one GoogleTest binary, its
+# cases discovered into CTest.
+function(qsddre_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(solvers)
+add_subdirectory(models)
+add_subdirectory(experiments)
+
+# The installed package is usable from an outside CMake project
+# (tests/consumer): install into the build tree, configure, build and run.
+add_test(NAME consumer_package
+  COMMAND ${CMAKE_COMMAND}
+    -DQSDDRE_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DCONSUMER_BINARY_DIR=${PROJECT_BINARY_DIR}/consumer
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
+    -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)

@@ -1,0 +1,1 @@
+qsddre_add_test(test_registry SOURCES test_registry.cpp LIBS qsddre::solvers)
