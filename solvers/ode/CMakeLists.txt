@@ -1,2 +1,4 @@
 target_sources(qsddre_solvers PRIVATE
-  integrator.cpp)
+  cvode_integrator.cpp
+  integrator.cpp
+  rk4_integrator.cpp)

@@ -1,6 +1,9 @@
 // Validation shared by every integrator, and the integrator registry.
 #include "solvers/ode/integrator.hpp"
 
+#include "solvers/ode/cvode_integrator.hpp"
+#include "solvers/ode/rk4_integrator.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -41,7 +44,10 @@ IntegrationResult Integrator::integrate(const OdeSystem& system, double t0, doub
 
 namespace {
 void add_builtins(IntegratorRegistry& registry) {
-  (void)registry;  // built-in integrators are registered here
+  registry.add("cvode", "SUNDIALS CVODE: BDF + dense Newton or Adams + fixed point; rtol/atol, hmax = max_step_s",
+               [](const IntegratorOptions& o) { return std::make_unique<CvodeIntegrator>(o); });
+  registry.add("rk4", "classical fourth-order Runge-Kutta, equal steps no longer than max_step_s",
+               [](const IntegratorOptions& o) { return std::make_unique<Rk4Integrator>(o); });
 }
 }  // namespace
 

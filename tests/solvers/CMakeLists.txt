@@ -1,1 +1,2 @@
 qsddre_add_test(test_registry SOURCES test_registry.cpp LIBS qsddre::solvers)
+add_subdirectory(ode)
