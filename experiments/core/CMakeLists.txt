@@ -9,7 +9,19 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _qsddre_bt)
 set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
   "QSDDRE_GIT_REVISION=\"${QSDDRE_GIT_REVISION}\";QSDDRE_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";QSDDRE_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_qsddre_bt}}\"")
 
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+# header-only; needed only to build the library, not by its users
+target_link_libraries(qsddre_experiments PRIVATE
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:CLI11::CLI11>)
+set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
+  "QSDDRE_SCENARIO_DIR=\"${PROJECT_SOURCE_DIR}/experiments/scenarios\"")
+
 target_sources(qsddre_experiments PRIVATE
+  experiment_cli.cpp
+  metrics.cpp
   output_files.cpp
+  plots.cpp
   provenance.cpp
+  scenario.cpp
   table.cpp)

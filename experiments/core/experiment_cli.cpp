@@ -1,0 +1,116 @@
+#include "experiments/core/experiment_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "experiments/core/output_files.hpp"
+#include "experiments/core/provenance.hpp"
+#include "models/control/controller_registry.hpp"
+#include "solvers/ode/integrator.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace qsddre::experiments {
+namespace {
+
+template <class RegistryT>
+std::string listing(const RegistryT& registry) {
+  std::ostringstream os;
+  for (const auto& name : registry.names()) os << "  " << name << "  " << registry.description(name) << "\n";
+  return os.str();
+}
+
+std::string registered_plugins() {
+  return "Registered finite-horizon Riccati solvers (--solver, --translation-solver, --orientation-solver):\n" +
+         listing(riccati::riccati_solver_registry<6, 3>()) + "Registered integrators (--integrator):\n" +
+         listing(ode::integrator_registry()) + "Registered controllers (--controller):\n" +
+         listing(control::controller_registry());
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ",") + s;
+  return out;
+}
+
+}  // namespace
+
+void apply_overrides(const ExperimentOptions& o, Scenario& s) {
+  if (!o.solver.empty()) s.controller.translation_solver = s.controller.orientation_solver = o.solver;
+  if (!o.translation_solver.empty()) s.controller.translation_solver = o.translation_solver;
+  if (!o.orientation_solver.empty()) s.controller.orientation_solver = o.orientation_solver;
+  if (!o.integrator.empty()) s.integrator = o.integrator;
+  if (!o.controllers.empty()) s.controllers = o.controllers;
+  validate_names(s, "after command-line overrides");
+}
+
+int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run,
+                        std::ostream& out, std::ostream& err) {
+  ExperimentOptions options;
+  options.out_dir = std::filesystem::path("results") / spec.name;
+  options.scenario_file = builtin_scenario_directory() / (spec.name + ".json");
+  bool no_plots = false;
+
+  CLI::App app(spec.description, spec.name);
+  app.add_option("--out", options.out_dir, "output directory")->capture_default_str();
+  app.add_option("--scenario", options.scenario_file, "scenario JSON file")->capture_default_str();
+  app.add_option("--solver", options.solver, "Riccati solver of both SDDRE subsystems (default: the scenario's)");
+  app.add_option("--translation-solver", options.translation_solver, "Riccati solver of the translation subsystem");
+  app.add_option("--orientation-solver", options.orientation_solver, "Riccati solver of the orientation subsystem");
+  app.add_option("--integrator", options.integrator, "plant integrator (default: the scenario's)");
+  app.add_option("--controller", options.controllers, "controller to fly (repeatable; default: the scenario's list)");
+  app.add_flag("--quick", options.quick, "cheaper variant (used in CI)");
+  app.add_flag("--no-plots", no_plots, "do not run gnuplot");
+  app.footer(registered_plugins());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << spec.name << ": " << e.what() << "\n(run with --help for the options)\n";
+    return 2;
+  }
+  options.plots = !no_plots;
+
+  Scenario scenario;
+  try {
+    scenario = load_scenario(options.scenario_file);
+    apply_overrides(options, scenario);
+    if (options.quick && spec.make_quick) spec.make_quick(scenario);
+  } catch (const ScenarioError& e) {
+    err << spec.name << ": " << e.what() << "\n";
+    return 2;
+  }
+
+  err << spec.name << ": scenario=" << options.scenario_file.string() << " out=" << options.out_dir.string()
+      << " controllers=" << joined(scenario.controllers)
+      << " translation_solver=" << scenario.controller.translation_solver
+      << " orientation_solver=" << scenario.controller.orientation_solver << " integrator=" << scenario.integrator
+      << " tf_s=" << scenario.final_time_s << " control_rate_hz=" << scenario.control_rate_hz
+      << " log_rate_hz=" << scenario.log_rate_hz << (options.quick ? " quick" : "") << "\n";
+
+  std::vector<std::string> command_line(argv, argv + argc);
+  try {
+    ExperimentOutput result = run(scenario, options);
+    out << result.table.markdown();
+    for (const auto& note : result.notes) out << "\n" << note << "\n";
+    const auto& dir = options.out_dir;
+    write_file_atomically(dir / "table.md", result.table.markdown());
+    write_file_atomically(dir / "table.csv", result.table.csv());
+    for (const auto& [name, contents] : result.files) write_file_atomically(dir / name, contents);
+    write_file_atomically(dir / "provenance.json", provenance_json({spec.name, command_line, 0}));
+    if (options.plots && !result.plots.empty()) {
+      const PlotOutcome plotted = write_plots(dir, "figures.gp", result.plots);
+      if (!plotted.ran) err << spec.name << ": warning: " << plotted.warning << "\n";
+    }
+    err << spec.name << ": results in " << dir.string() << "/\n";
+  } catch (const std::exception& e) {
+    err << spec.name << ": run failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace qsddre::experiments

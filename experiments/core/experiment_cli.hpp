@@ -1,0 +1,70 @@
+#pragma once
+// Shared plumbing of every experiment binary (DESIGN.md section 4,
+// STYLE.md practice 16): parse the common options with CLI11, load and
+// validate the scenario, apply the command-line overrides, echo what will run,
+// run the experiment, then print its Markdown table and write table.md,
+// table.csv, the time-series CSVs, provenance.json and the figures into the
+// output directory. Bad input (unknown option, unreadable or invalid
+// scenario, unknown solver / integrator / controller name) prints a message
+// naming the problem, exits with code 2 and writes nothing.
+//
+// Common options: --out DIR (default results/<experiment>/), --scenario FILE
+// (default experiments/scenarios/<experiment>.json), --solver (both SDDRE
+// subsystems), --translation-solver, --orientation-solver, --integrator,
+// --controller NAME (repeatable; default: the scenario's list), --quick,
+// --no-plots. --help lists the registered solvers, integrators and controllers.
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "experiments/core/plots.hpp"
+#include "experiments/core/scenario.hpp"
+#include "experiments/core/table.hpp"
+
+namespace qsddre::experiments {
+
+struct ExperimentOptions {
+  std::filesystem::path out_dir;
+  std::filesystem::path scenario_file;
+  std::string solver;              ///< empty = the scenario's
+  std::string translation_solver;  ///< empty = --solver or the scenario's
+  std::string orientation_solver;
+  std::string integrator;
+  std::vector<std::string> controllers;
+  bool quick = false;
+  bool plots = true;
+};
+
+/// What an experiment hands back to the plumbing to print and write.
+struct ExperimentOutput {
+  explicit ExperimentOutput(Table t) : table(std::move(t)) {}
+  Table table;
+  std::vector<std::pair<std::string, std::string>> files;  ///< file name -> contents (time-series CSVs)
+  std::vector<Plot> plots;                                 ///< drawn after the files are written
+  std::vector<std::string> notes;                          ///< printed under the table
+};
+
+struct ExperimentSpec {
+  std::string name;         ///< e.g. "regulation": default --out results/<name>, default scenario <name>.json
+  std::string description;  ///< one line for --help
+  /// Makes the scenario cheaper for --quick (CI); applied after loading.
+  std::function<void(Scenario&)> make_quick;
+};
+
+using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, const ExperimentOptions& options)>;
+
+/// The whole main() of an experiment binary; returns the process exit code
+/// (0 ok, 1 the run itself failed, 2 bad input).
+int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run,
+                        std::ostream& out, std::ostream& err);
+
+/// Applies --solver / --translation-solver / --orientation-solver /
+/// --integrator / --controller to a scenario and re-validates the names
+/// (ScenarioError on an unknown one).
+void apply_overrides(const ExperimentOptions& options, Scenario& scenario);
+
+}  // namespace qsddre::experiments

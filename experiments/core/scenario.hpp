@@ -1,0 +1,78 @@
+#pragma once
+// Scenarios are data (experiments/scenarios/*.json): plant parameters, initial
+// state, target, final time, control and log rates, integrator, the
+// controllers to fly and all their weights and gains, and the Cobra pitch
+// override. load_scenario() validates everything before any work is done and
+// throws ScenarioError naming the JSON path of the offending key and the
+// problem (missing key, wrong type, non-finite number, out-of-range value,
+// unknown key, unknown controller / solver / integrator name).
+//
+// Format (every key required unless marked optional):
+//   name, description (string)
+//   plant: mass_kg, gravity_m_per_s2, drag_kg_per_s[3], inertia_kg_m2[3]
+//   initial_state: position_m[3], euler_rad[3] (roll, pitch, yaw),
+//                  velocity_m_per_s[3], body_rate_rad_per_s[3]
+//   target: position_m[3], velocity_m_per_s[3], yaw_rad
+//   tf_s, control_rate_hz, log_rate_hz, integrator, integrator_max_step_s
+//   controllers: [names]
+//   sddre: translation_solver, orientation_solver,
+//          translation / orientation: {Q_diag[6], R_diag[3], F_diag[6]}
+//   pd: kp_translation[3], kd_translation[3], kp_orientation[3], kd_orientation[3]
+//   smc: lambda_translation[3], lambda_orientation[3], k_translation[3],
+//        k_orientation[3], boundary_layer
+//   pitch_override (optional): {start_s, end_s, pitch_rad}
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "models/control/controller.hpp"
+#include "models/control/controller_options.hpp"
+
+namespace qsddre::experiments {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct InitialState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d body_rate_rad_per_s = Eigen::Vector3d::Zero();
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  /// Plant parameters, weights, gains, solver names, pitch override; its
+  /// final_time_s equals final_time_s below.
+  control::ControllerOptions controller;
+  InitialState initial;
+  control::Reference target;
+  double final_time_s = 10.0;
+  double control_rate_hz = 1000.0;
+  double log_rate_hz = 100.0;
+  std::string integrator = "rk4";
+  double integrator_max_step_s = 1e-3;
+  std::vector<std::string> controllers;
+};
+
+/// Parses and validates a scenario; source names the file in error messages.
+[[nodiscard]] Scenario parse_scenario(std::string_view json_text, std::string_view source);
+
+/// Reads and validates a scenario file (ScenarioError if unreadable or invalid).
+[[nodiscard]] Scenario load_scenario(const std::filesystem::path& path);
+
+/// Checks the names a command line may override (controllers, solvers,
+/// integrator) against the registries; throws ScenarioError naming `what`.
+void validate_names(const Scenario& scenario, std::string_view source);
+
+/// Directory of the scenario files shipped with the source tree.
+[[nodiscard]] std::filesystem::path builtin_scenario_directory();
+
+}  // namespace qsddre::experiments

@@ -1,0 +1,82 @@
+#pragma once
+// Parameters of every registered controller (immutable during a run). One
+// struct for all of them so that a scenario file (experiments/scenarios/*.json)
+// fills one object and the controller registry hands it to any factory; each
+// controller reads the fields that apply to it. Defaults are the paper's
+// Section 7.1 values (Nekoo et al. 2022) where the paper gives
+// one; the SDDRE weights always come from the scenario file.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "models/quadrotor/parameters.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace qsddre::control {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// Weights of one SDDRE subsystem (cost Eq. 13): state Q, input R, terminal F.
+/// (Named state_weight/input_weight to avoid the paper's clash of Q and R with
+/// the quaternion matrix and the rotation matrix.)
+struct SubsystemWeights {
+  Matrix6d state_weight = Matrix6d::Identity();
+  Eigen::Matrix3d input_weight = Eigen::Matrix3d::Identity();
+  Matrix6d terminal_weight = Matrix6d::Identity();
+};
+
+/// PD baseline of Section 7.1 (Euler model): per-axis gains.
+struct PdGains {
+  Eigen::Vector3d kp_translation{1.0, 1.0, 1.0};
+  Eigen::Vector3d kd_translation{2.0, 2.0, 2.0};
+  Eigen::Vector3d kp_orientation{1.0, 1.0, 1.0};
+  Eigen::Vector3d kd_orientation{0.5, 0.5, 0.5};
+};
+
+/// SMC baseline of Section 7.1: s = e' + Lambda e, u = B^-1 (xi''_des - f - K tanh(s / sigma)).
+struct SmcGains {
+  Eigen::Vector3d lambda_translation{0.5, 0.5, 1.0};
+  Eigen::Vector3d lambda_orientation{1.5, 1.5, 1.5};
+  Eigen::Vector3d k_translation{5.0, 5.0, 1.0};
+  Eigen::Vector3d k_orientation{2.5, 2.5, 2.5};
+  double boundary_layer = 0.2;  ///< sigma of tanh(s / sigma)
+};
+
+/// Cobra manoeuvre (Section 7.2): theta_des = pitch_rad replaces Eq. (26)
+/// for start_s <= t <= end_s.
+struct PitchOverride {
+  bool enabled = false;
+  double start_s = 1.0;
+  double end_s = 1.35;
+  double pitch_rad = 1.5707963267948966;
+  [[nodiscard]] bool active(double t_s) const { return enabled && t_s >= start_s && t_s <= end_s; }
+};
+
+/// What the SDDRE cascade does when a Riccati solver returns a failure status.
+enum class SolverFailurePolicy {
+  KeepLastGain,  ///< reuse the last good K of that subsystem (steady-state K if none yet); counted and logged
+};
+
+/// Sign of the quaternion error used in Eq. (28) (see papers/nekoo2022).
+enum class QuaternionErrorConvention {
+  PaperNegated,  ///< e_q = -q_des (x) q*, vector part taken on the q_des hemisphere (the paper's Eq. after 28)
+  Plain,         ///< e_q = +q_des (x) q* (an alternative, kept to measure the effect of the sign)
+};
+
+struct ControllerOptions {
+  quadrotor::QuadrotorParameters plant;
+  double final_time_s = 10.0;  ///< tf of the finite horizon (horizon = tf - t, clamped at 0)
+  SubsystemWeights translation;
+  SubsystemWeights orientation;
+  std::string translation_solver = "lyapunov-negative";
+  std::string orientation_solver = "lyapunov-negative";
+  riccati::RiccatiSolverOptions solver_options;
+  SolverFailurePolicy failure_policy = SolverFailurePolicy::KeepLastGain;
+  QuaternionErrorConvention quaternion_error = QuaternionErrorConvention::PaperNegated;
+  PdGains pd;
+  SmcGains smc;
+  PitchOverride pitch_override;
+};
+
+}  // namespace qsddre::control
