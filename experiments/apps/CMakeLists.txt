@@ -1,1 +1,11 @@
 # experiment binaries: one small main() each
+find_package(CLI11 CONFIG REQUIRED)
+
+# qsddre_add_experiment(NAME SOURCE): one thin experiment binary in build/<preset>/bin.
+function(qsddre_add_experiment name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE qsddre::experiments qsddre_warnings CLI11::CLI11)
+endfunction()
+
+qsddre_add_experiment(riccati_accuracy riccati_accuracy.cpp)
+qsddre_add_experiment(regulation regulation.cpp)

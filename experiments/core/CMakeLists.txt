@@ -19,6 +19,7 @@ set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
 
 target_sources(qsddre_experiments PRIVATE
   experiment_cli.cpp
+  experiment_output.cpp
   metrics.cpp
   output_files.cpp
   plots.cpp

@@ -31,7 +31,8 @@ std::string gnuplot_script(const std::vector<Plot>& plots) {
   for (const auto& p : plots) {
     gp << "\nset output " << quoted(p.png_file) << "\n"
        << "set title " << quoted(p.title) << "\n"
-       << "set xlabel " << quoted(p.x_label) << "\nset ylabel " << quoted(p.y_label) << "\n";
+       << "set xlabel " << quoted(p.x_label) << "\nset ylabel " << quoted(p.y_label) << "\n"
+       << (p.log_x ? "set logscale x\n" : "") << (p.log_y ? "set logscale y\n" : "");
     if (p.three_d) {
       gp << "set zlabel " << quoted(p.z_label) << "\n" << (p.equal_axes ? "set view equal xyz\n" : "") << "splot ";
     } else {
@@ -44,6 +45,7 @@ std::string gnuplot_script(const std::vector<Plot>& plots) {
     }
     gp << "\n";
     if (p.three_d) gp << "unset zlabel\nset view noequal\n";
+    if (p.log_x || p.log_y) gp << "unset logscale\n";
   }
   gp << "unset output\n";
   return gp.str();

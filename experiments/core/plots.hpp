@@ -28,6 +28,8 @@ struct Plot {
   bool three_d = false;        ///< splot instead of plot
   bool equal_axes = false;     ///< 3-D: `set view equal xyz`
   std::vector<PlotLine> lines;
+  bool log_x = false;  ///< logarithmic x axis
+  bool log_y = false;  ///< logarithmic y axis
 };
 
 struct PlotOutcome {

@@ -1,0 +1,98 @@
+// riccati_accuracy (issue 6): every registered finite-horizon Riccati solver
+// on the study's problem set over a log grid of horizons, against the long
+// double reference. Prints the per-solver, per-problem summary; writes the
+// full table (table.csv), the summary (summary.csv, summary.md), one error
+// curve file per problem and the figures.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "experiments/core/experiment_output.hpp"
+#include "experiments/study/quadrotor_problems.hpp"
+#include "experiments/study/riccati_accuracy.hpp"
+
+namespace qe = qsddre::experiments;
+
+namespace {
+
+std::vector<qe::StudyProblem> problem_set(bool quick) {
+  std::vector<qe::StudyProblem> problems{qe::scalar_problem(), qe::stiff_problem(), qe::davison_maki_hard_problem()};
+  const qsddre::quadrotor::QuadrotorParameters plant;
+  auto states = qe::envelope_states();
+  if (quick) states.resize(2);
+  for (auto& p : qe::quadrotor_subsystem_problems(plant, states, qe::regulation_translation_weights(),
+                                                  qe::regulation_orientation_weights(), "regulation_"))
+    problems.push_back(std::move(p));
+  for (int n : quick ? std::vector<int>{6, 12} : std::vector<int>{6, 12, 24, 48})
+    problems.push_back(qe::random_problem(n, 20221101));
+  return problems;
+}
+
+// errors_<problem>.csv: horizon_s, then one relative-error column per solver.
+std::string error_curves_csv(const std::vector<qe::AccuracyRow>& rows, const std::string& problem,
+                             const std::vector<std::string>& solvers, const std::vector<double>& horizons) {
+  std::string out = "horizon_s";
+  for (const auto& s : solvers) out += "," + s;
+  out += "\n";
+  for (double h : horizons) {
+    out += qe::Table::number(h, 6);
+    for (const auto& s : solvers) {
+      std::string cell = "nan";
+      for (const auto& r : rows)
+        if (r.problem == problem && r.solver == s && r.horizon_s == h && r.status == "success")
+          cell = qe::Table::number(std::max(r.relative_error, 1e-18), 4);
+      out += "," + cell;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto& registry = qsddre::riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  std::filesystem::path out_dir = "results/riccati_accuracy";
+  bool quick = false, no_plots = false;
+  std::vector<std::string> solvers;
+  CLI::App app("Accuracy of every finite-horizon Riccati solver against a long double reference", "riccati_accuracy");
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_option("--solver", solvers, "solver to study (repeatable; default: every registered one)")
+      ->check(CLI::IsMember(registry.names()));
+  app.add_flag("--quick", quick, "smaller grid (1 horizon per decade, fewer problems), used in CI");
+  app.add_flag("--no-plots", no_plots, "do not run gnuplot");
+  app.footer("Registered finite-horizon Riccati solvers:\n  " + registry.joined_names("\n  "));
+  CLI11_PARSE(app, argc, argv);
+  if (solvers.empty()) solvers = registry.names();
+
+  const auto horizons = qe::log_horizon_grid(quick ? 1 : 3);
+  const auto problems = problem_set(quick);
+  std::cerr << "riccati_accuracy: " << solvers.size() << " solvers x " << problems.size() << " problems x "
+            << horizons.size() << " horizons (1e-3 .. 1e4 s), out=" << out_dir.string() << (quick ? " quick" : "")
+            << "\n";
+  try {
+    const auto rows = qe::run_accuracy_study(problems, solvers, horizons);
+    const auto summary = qe::summarise_accuracy(rows);
+    qe::ExperimentOutput output(qe::accuracy_table(rows));
+    const qe::Table summary_table = qe::accuracy_summary_table(summary);
+    output.files.emplace_back("summary.csv", summary_table.csv());
+    output.files.emplace_back("summary.md", summary_table.markdown());
+    for (const auto& p : problems) {
+      const std::string csv = "errors_" + p.name + ".csv";
+      output.files.emplace_back(csv, error_curves_csv(rows, p.name, solvers, horizons));
+      qe::Plot plot{"errors_" + p.name + ".png", "Relative error of K against the reference: " + p.name, "horizon (s)",
+                    "relative error", "", false, false, {}};
+      for (size_t i = 0; i < solvers.size(); ++i)
+        plot.lines.push_back({csv, "1:" + std::to_string(i + 2), "linespoints", solvers[i], ""});
+      plot.log_x = plot.log_y = true;
+      output.plots.push_back(std::move(plot));
+    }
+    std::cout << summary_table.markdown();
+    qe::write_experiment_output(out_dir, output, {"riccati_accuracy", std::vector<std::string>(argv, argv + argc), 0},
+                                !no_plots, std::cerr);
+    std::cerr << "riccati_accuracy: results in " << out_dir.string() << "/\n";
+  } catch (const std::exception& e) {
+    std::cerr << "riccati_accuracy: run failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

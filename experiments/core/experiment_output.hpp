@@ -1,0 +1,20 @@
+#pragma once
+// Writing an experiment's results (DESIGN.md section 4) into its output
+// directory: table.md, table.csv, the extra files, provenance.json, and the
+// figures — every file atomically. Shared by every experiment binary.
+
+#include <filesystem>
+#include <iosfwd>
+
+#include "experiments/core/experiment_cli.hpp"
+#include "experiments/core/provenance.hpp"
+
+namespace qsddre::experiments {
+
+/// Writes everything in `output` under `directory`; gnuplot problems are
+/// reported on `warnings` (figures are optional, tables are not). Throws
+/// std::runtime_error when a file cannot be written.
+void write_experiment_output(const std::filesystem::path& directory, const ExperimentOutput& output,
+                             const Provenance& provenance, bool draw_plots, std::ostream& warnings);
+
+}  // namespace qsddre::experiments

@@ -1,0 +1,121 @@
+#include "experiments/study/riccati_accuracy.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "solvers/riccati/reference_solution.hpp"
+
+namespace qsddre::experiments {
+
+std::vector<double> log_horizon_grid(int per_decade, double first_s, double last_s) {
+  std::vector<double> grid;
+  const double decades = std::log10(last_s / first_s);
+  const int points = static_cast<int>(std::lround(decades * per_decade));
+  for (int i = 0; i <= points; ++i) grid.push_back(first_s * std::pow(10.0, static_cast<double>(i) / per_decade));
+  return grid;
+}
+
+namespace {
+
+bool is_symmetric(const Eigen::MatrixXd& K) {
+  // 1e-12 relative: the solvers symmetrise; anything larger was lost.
+  return (K - K.transpose()).norm() <= 1e-12 * std::max(1.0, K.norm());
+}
+
+bool is_positive_definite(const Eigen::MatrixXd& K) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (K + K.transpose()), Eigen::EigenvaluesOnly);
+  return eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() > 0.0;
+}
+
+}  // namespace
+
+std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& problems,
+                                            const std::vector<std::string>& solvers,
+                                            const std::vector<double>& horizons_s) {
+  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  std::vector<AccuracyRow> rows;
+  for (const auto& problem : problems) {
+    std::vector<Eigen::MatrixXd> reference;
+    reference.reserve(horizons_s.size());
+    for (double tau : horizons_s) {
+      const auto ref = riccati::reference_riccati_solution(problem.problem, tau);
+      reference.push_back(ref.ok ? ref.K : Eigen::MatrixXd());
+    }
+    for (const auto& name : solvers) {
+      auto solver = registry.create(name);  // one object per problem: warm starts act along the horizon grid
+      for (size_t h = 0; h < horizons_s.size(); ++h) {
+        const auto start = std::chrono::steady_clock::now();
+        const auto result = solver->solve(problem.problem, horizons_s[h]);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        AccuracyRow row{name, problem.name, horizons_s[h], std::nan(""), std::string(riccati::to_string(result.status)),
+                        false, false, elapsed};
+        if (result.K.size() == reference[h].size() && result.K.allFinite() && reference[h].size() > 0) {
+          row.relative_error = (result.K - reference[h]).norm() / reference[h].norm();
+          row.symmetric = is_symmetric(result.K);
+          row.positive_definite = is_positive_definite(result.K);
+        }
+        rows.push_back(std::move(row));
+      }
+    }
+  }
+  return rows;
+}
+
+std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& rows) {
+  std::vector<AccuracySummary> out;
+  std::map<std::pair<std::string, std::string>, size_t> index;
+  std::map<size_t, bool> still_accurate;
+  for (const auto& row : rows) {
+    const auto key = std::make_pair(row.solver, row.problem);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, out.size()).first;
+      out.push_back({row.solver, row.problem, 0.0, "none", std::nan(""), 0});
+      still_accurate[it->second] = true;
+    }
+    AccuracySummary& s = out[it->second];
+    const bool success = row.status == "success";
+    const bool accurate = success && row.relative_error <= kAccurateRelativeError && row.symmetric &&
+                          row.positive_definite;
+    // Silent failure: the solver said success but the number is wrong (1e-6:
+    // two orders looser than "accurate", so it is unambiguous).
+    if (success && row.solver != kInfiniteHorizonBaseline &&
+        !(row.relative_error <= 1e-6 && row.symmetric && row.positive_definite))
+      ++s.silent_failures;
+    // Rows arrive in increasing horizon: an inaccurate row resets the tail.
+    if (!accurate) s.accurate_from_s = std::nan("");
+    else if (std::isnan(s.accurate_from_s)) s.accurate_from_s = row.horizon_s;
+    if (!still_accurate[it->second]) continue;
+    if (accurate) {
+      s.max_accurate_horizon_s = row.horizon_s;
+    } else {
+      still_accurate[it->second] = false;
+      s.first_failure = !success ? row.status + " at " + Table::number(row.horizon_s, 3) + " s"
+                                 : "error " + Table::number(row.relative_error, 2) + " at " +
+                                       Table::number(row.horizon_s, 3) + " s";
+    }
+  }
+  return out;
+}
+
+Table accuracy_table(const std::vector<AccuracyRow>& rows) {
+  Table t({"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite",
+           "solve_time_s"});
+  for (const auto& r : rows)
+    t.add_row({r.solver, r.problem, Table::number(r.horizon_s, 4), Table::number(r.relative_error, 3), r.status,
+               r.symmetric ? "true" : "false", r.positive_definite ? "true" : "false",
+               Table::number(r.solve_time_s, 3)});
+  return t;
+}
+
+Table accuracy_summary_table(const std::vector<AccuracySummary>& summary) {
+  Table t({"solver", "problem", "max_accurate_horizon_s", "first_failure", "accurate_from_s", "silent_failures"});
+  for (const auto& s : summary)
+    t.add_row({s.solver, s.problem, Table::number(s.max_accurate_horizon_s, 4), s.first_failure,
+               Table::number(s.accurate_from_s, 4), std::to_string(s.silent_failures)});
+  return t;
+}
+
+}  // namespace qsddre::experiments

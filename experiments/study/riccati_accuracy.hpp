@@ -1,0 +1,60 @@
+#pragma once
+// The Riccati accuracy study (issue 6): every registered finite-horizon
+// solver on every problem at every horizon, against the extended-precision
+// reference (solvers/riccati/reference_solution.hpp).
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "experiments/core/table.hpp"
+#include "experiments/study/problem_set.hpp"
+
+namespace qsddre::experiments {
+
+/// Error threshold of "accurate" in the summary (issue 6).
+inline constexpr double kAccurateRelativeError = 1e-8;
+
+struct AccuracyRow {
+  std::string solver;
+  std::string problem;
+  double horizon_s = 0.0;
+  double relative_error = 0.0;  ///< ||K - K_ref||_F / ||K_ref||_F (NaN when K is not returned finite)
+  std::string status;           ///< RiccatiStatus name
+  bool symmetric = false;       ///< ||K - K^T||_F <= 1e-12 ||K||_F
+  bool positive_definite = false;
+  double solve_time_s = 0.0;    ///< wall time of this solve (orientation only; bench/ is the authority)
+};
+
+struct AccuracySummary {
+  std::string solver;
+  std::string problem;
+  double max_accurate_horizon_s = 0.0;  ///< largest horizon up to which every result was accurate SPD success
+  std::string first_failure;            ///< what went wrong at the next horizon ("none" if never)
+  /// Smallest horizon from which every longer horizon is accurate (NaN: the
+  /// longest is not). For `steady-state` this is where the infinite-horizon
+  /// answer becomes the finite-horizon one.
+  double accurate_from_s = std::numeric_limits<double>::quiet_NaN();
+  /// Success status but error > 1e-6 or not SPD: the number lied. Not
+  /// counted for the infinite-horizon baseline, which does not claim to solve
+  /// the finite-horizon problem.
+  int silent_failures = 0;
+};
+
+/// The registered name of the infinite-horizon baseline.
+inline constexpr const char* kInfiniteHorizonBaseline = "steady-state";
+
+/// Log grid from 1e-3 s to 1e4 s with `per_decade` points per decade.
+[[nodiscard]] std::vector<double> log_horizon_grid(int per_decade, double first_s = 1e-3, double last_s = 1e4);
+
+/// Runs every solver in `solvers` (registered names) on every problem and horizon.
+[[nodiscard]] std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& problems,
+                                                          const std::vector<std::string>& solvers,
+                                                          const std::vector<double>& horizons_s);
+
+[[nodiscard]] std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& rows);
+
+[[nodiscard]] Table accuracy_table(const std::vector<AccuracyRow>& rows);
+[[nodiscard]] Table accuracy_summary_table(const std::vector<AccuracySummary>& summary);
+
+}  // namespace qsddre::experiments
