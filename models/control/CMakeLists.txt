@@ -1,5 +1,7 @@
 # controllers (models/control): the SDDRE / SDRE cascade, PD and SMC baselines,
 # and the controller registry.
 target_sources(qsddre_models PRIVATE
+  cascade.cpp
   controller_registry.cpp
-  hover_controller.cpp)
+  euler_baselines.cpp
+  sddre_controller.cpp)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "models/quadrotor/parameters.hpp"
+#include "models/quadrotor/sdc_factorisation.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
 
 namespace qsddre::control {
@@ -59,9 +60,12 @@ enum class SolverFailurePolicy {
 };
 
 /// Sign of the quaternion error used in Eq. (28) (see papers/nekoo2022).
+/// Every convention first picks the hemisphere of q closest to q_des (the
+/// scalar part of q_des (x) q* made >= 0), so q and -q give the same command.
 enum class QuaternionErrorConvention {
-  PaperNegated,  ///< e_q = -q_des (x) q*, vector part taken on the q_des hemisphere (the paper's Eq. after 28)
-  Plain,         ///< e_q = +q_des (x) q* (an alternative, kept to measure the effect of the sign)
+  PaperNegated,  ///< e_q = -q_des (x) q* (the paper, after Eq. 28): world-frame error, ~ (theta - theta_des)/2
+  BodyFrame,     ///< e_q = q_des* (x) q: the same rotation error expressed in body axes
+  Unnegated,     ///< e_q = +q_des (x) q*: the sign flipped (kept to measure that it destabilises)
 };
 
 struct ControllerOptions {
@@ -72,6 +76,7 @@ struct ControllerOptions {
   std::string translation_solver = "lyapunov-negative";
   std::string orientation_solver = "lyapunov-negative";
   riccati::RiccatiSolverOptions solver_options;
+  quadrotor::SdcOptions sdc;  ///< the Section 6 factorisation variants (papers/nekoo2022/choices.md)
   SolverFailurePolicy failure_policy = SolverFailurePolicy::KeepLastGain;
   QuaternionErrorConvention quaternion_error = QuaternionErrorConvention::PaperNegated;
   PdGains pd;

@@ -2,11 +2,26 @@
 // registration line in add_builtins() below.
 #include "models/control/controller_registry.hpp"
 
+#include "models/control/euler_baselines.hpp"
+#include "models/control/sddre_controller.hpp"
+
 namespace qsddre::control {
 namespace {
 
 void add_builtins(ControllerRegistry& registry) {
-  (void)registry;
+  using Options = ControllerOptions;
+  registry.add("pd", "PD baseline of Section 7.1 on the Euler-angle model, through the cascade",
+               [](const Options& o) { return std::make_unique<EulerPdController>(o); });
+  registry.add("sddre", "quaternion SDDRE cascade of Section 6 (Eqs. 25-28), finite horizon tf - t",
+               [](const Options& o) { return std::make_unique<SddreController>("sddre", o); });
+  registry.add("sdre", "the same cascade with the infinite-horizon steady-state solver on both subsystems",
+               [](const Options& o) {
+                 Options steady = o;
+                 steady.translation_solver = steady.orientation_solver = "steady-state";
+                 return std::make_unique<SddreController>("sdre", steady);
+               });
+  registry.add("smc", "sliding-mode baseline of Section 7.1 on the Euler-angle model, through the cascade",
+               [](const Options& o) { return std::make_unique<EulerSmcController>(o); });
 }
 
 }  // namespace

@@ -1,0 +1,112 @@
+#include "models/control/euler_baselines.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "models/control/cascade.hpp"
+#include "models/quadrotor/euler_plant.hpp"
+#include "models/quadrotor/quaternion.hpp"
+#include "models/quadrotor/state_layout.hpp"
+
+namespace qsddre::control {
+namespace {
+
+namespace es = quadrotor::euler_state;
+
+struct EulerView {
+  Eigen::Vector3d position, eta, velocity, body_rate, eta_rate;
+  Eigen::Matrix3d rotation;
+};
+
+EulerView view(const Eigen::Ref<const Eigen::VectorXd>& state, const char* who) {
+  if (state.size() != es::kSize) throw std::invalid_argument(std::string(who) + ": state must have 12 entries");
+  EulerView v;
+  v.position = state.segment<3>(es::kPosition);
+  v.eta = state.segment<3>(es::kEuler);
+  v.velocity = state.segment<3>(es::kVelocity);
+  v.body_rate = state.segment<3>(es::kBodyRate);
+  v.eta_rate = quadrotor::inverse_euler_kinematic_matrix(v.eta) * v.body_rate;
+  v.rotation = quadrotor::rotation_matrix_from_euler(v.eta);
+  return v;
+}
+
+double wrapped(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
+
+Eigen::Vector3d attitude_error(const Eigen::Vector3d& eta, const CascadeSetpoint& s) {
+  return {eta.x() - s.roll_des_rad, eta.y() - s.pitch_des_rad, wrapped(eta.z() - s.yaw_des_rad)};
+}
+
+Eigen::Vector3d tanh_of(const Eigen::Vector3d& s, double sigma) {
+  return (s / sigma).array().tanh().matrix();
+}
+
+/// Time derivative of W(eta) (euler_plant.hpp) along eta'.
+Eigen::Matrix3d kinematic_matrix_rate(const Eigen::Vector3d& eta, const Eigen::Vector3d& eta_rate) {
+  const double sp = std::sin(eta.x()), cp = std::cos(eta.x());
+  const double st = std::sin(eta.y()), ct = std::cos(eta.y());
+  const double dp = eta_rate.x(), dt = eta_rate.y();
+  Eigen::Matrix3d w_dot;
+  w_dot << 0, 0, -ct * dt,                                  //
+      0, -sp * dp, cp * ct * dp - sp * st * dt,             //
+      0, -cp * dp, -sp * ct * dp - cp * st * dt;
+  return w_dot;
+}
+
+void write_setpoint(const CascadeSetpoint& s, Eigen::Ref<Eigen::VectorXd> diagnostics) {
+  if (diagnostics.size() >= 3) diagnostics.head<3>() << s.roll_des_rad, s.pitch_des_rad, s.pitch_override_active;
+}
+
+}  // namespace
+
+std::vector<std::string> EulerPdController::diagnostic_names() const {
+  return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
+}
+
+ControlCommand EulerPdController::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                          const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
+  const EulerView v = view(state, "EulerPdController");
+  const auto& g = options_.pd;
+  const Eigen::Vector3d u_t = -g.kp_translation.cwiseProduct(v.position - reference.position_m) -
+                              g.kd_translation.cwiseProduct(v.velocity - reference.velocity_m_per_s);
+  const CascadeSetpoint s = cascade_setpoint(options_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
+  ControlCommand command;
+  command.thrust_n = s.thrust_n;
+  command.torque_nm = -g.kp_orientation.cwiseProduct(attitude_error(v.eta, s)) - g.kd_orientation.cwiseProduct(v.eta_rate);
+  write_setpoint(s, diagnostics);
+  return command;
+}
+
+std::vector<std::string> EulerSmcController::diagnostic_names() const {
+  return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
+}
+
+ControlCommand EulerSmcController::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                           const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
+  const EulerView v = view(state, "EulerSmcController");
+  const auto& g = options_.smc;
+  const auto& plant = options_.plant;
+  // Translation: s_t = e' + Lambda_t e; u_t = m (D xi1'/m - K_t tanh(s_t / sigma)) (N).
+  const Eigen::Vector3d e_t = v.position - reference.position_m;
+  const Eigen::Vector3d s_t = (v.velocity - reference.velocity_m_per_s) + g.lambda_translation.cwiseProduct(e_t);
+  const Eigen::Vector3d force_n = plant.drag_kg_per_s.cwiseProduct(v.velocity) -
+                                  plant.mass_kg * g.k_translation.cwiseProduct(tanh_of(s_t, g.boundary_layer));
+  const CascadeSetpoint s =
+      cascade_setpoint(options_, t_s, force_n / plant.mass_kg, v.rotation.col(2), reference.yaw_rad);
+  // Orientation: s_o = eta' + Lambda_o e_o; alpha = eta''_cmd = -K_o tanh(s_o / sigma);
+  // tau_B = nu2 x J nu2 + J (W' eta' + W alpha)  (= W^-T (C eta' + J_c alpha)).
+  const Eigen::Vector3d e_o = attitude_error(v.eta, s);
+  const Eigen::Vector3d s_o = v.eta_rate + g.lambda_orientation.cwiseProduct(e_o);
+  const Eigen::Vector3d alpha = -g.k_orientation.cwiseProduct(tanh_of(s_o, g.boundary_layer));
+  const Eigen::Matrix3d inertia = plant.inertia_kg_m2.asDiagonal();
+  const Eigen::Vector3d body_acceleration =
+      kinematic_matrix_rate(v.eta, v.eta_rate) * v.eta_rate + quadrotor::euler_kinematic_matrix(v.eta) * alpha;
+  ControlCommand command;
+  command.thrust_n = s.thrust_n;
+  command.torque_nm = v.body_rate.cross(inertia * v.body_rate) + inertia * body_acceleration;
+  write_setpoint(s, diagnostics);
+  return command;
+}
+
+}  // namespace qsddre::control

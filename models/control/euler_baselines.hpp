@@ -1,0 +1,58 @@
+#pragma once
+// The paper's baselines of Section 7.1 on the 12-state Euler-angle plant,
+// through the same cascade as the SDDRE (thrust formula, Eqs. 26-27, the
+// Cobra override): registered as "pd" and "smc".
+//
+// Notation: e_t = p - p_des, e_t' = v - v_des (world frame); eta = [roll,
+// pitch, yaw], eta_des from the cascade, eta' = W(eta)^-1 nu2 (Euler rates),
+// e_o = eta - eta_des (yaw error wrapped to (-pi, pi]), e_o' = eta' (desired
+// rates zero).
+//
+// PD: u_t = -Kp_t e_t - Kd_t e_t' (an acceleration, m/s^2, like the SDDRE's
+//     u_t), tau_B = -Kp_o e_o - Kd_o e_o' (N m, gains applied to the torque
+//     directly).
+// SMC: s_i = e_i' + Lambda_i e_i, u_i = B_i^-1 (xi_i''_des - f_i - K_i tanh(s_i / sigma)),
+//     xi''_des = 0 (Section 7.1). Translation: B_t = I/m, f_t = -D xi1'/m,
+//     so u_t (N) = D xi1' - m K_t tanh(s_t / sigma) and the cascade takes
+//     u_t / m. Orientation: B_o = J_c^-1, f_o = -J_c^-1 C eta', J_c = W^T J W;
+//     the generalised torque u_o = C eta' - J_c K_o tanh(s_o / sigma) is
+//     mapped to body torques by tau_B = W^-T u_o, which with
+//     C eta' = W^T (J W' eta' + nu2 x J nu2) is exactly
+//     tau_B = nu2 x J nu2 + J (W' eta' + W alpha), alpha = -K_o tanh(s_o / sigma):
+//     feedback linearisation of the exact Euler-angle dynamics (no C matrix
+//     formula needed). The printed law has no -Lambda e' term; we follow it.
+// Near pitch = +-90 deg W^-1 does not exist: the Euler plant stops the run
+// (euler-singularity) before the controller is asked there.
+
+#include "models/control/controller.hpp"
+#include "models/control/controller_options.hpp"
+
+namespace qsddre::control {
+
+class EulerPdController final : public Controller {
+ public:
+  explicit EulerPdController(const ControllerOptions& options) : options_(options) {}
+  [[nodiscard]] std::string_view name() const override { return "pd"; }
+  [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
+  [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
+  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ private:
+  ControllerOptions options_;
+};
+
+class EulerSmcController final : public Controller {
+ public:
+  explicit EulerSmcController(const ControllerOptions& options) : options_(options) {}
+  [[nodiscard]] std::string_view name() const override { return "smc"; }
+  [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
+  [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
+  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ private:
+  ControllerOptions options_;
+};
+
+}  // namespace qsddre::control
