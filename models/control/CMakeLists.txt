@@ -4,4 +4,5 @@ target_sources(qsddre_models PRIVATE
   cascade.cpp
   controller_registry.cpp
   euler_baselines.cpp
+  hover_controller.cpp
   sddre_controller.cpp)
