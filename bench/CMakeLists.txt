@@ -10,3 +10,4 @@ function(qsddre_add_bench name)
 endfunction()
 
 qsddre_add_bench(bench_core SOURCES bench_core.cpp LIBS qsddre::experiments)
+qsddre_add_bench(bench_plant SOURCES bench_plant.cpp LIBS qsddre::experiments)

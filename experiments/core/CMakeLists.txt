@@ -18,6 +18,7 @@ set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
   "QSDDRE_SCENARIO_DIR=\"${PROJECT_SOURCE_DIR}/experiments/scenarios\"")
 
 target_sources(qsddre_experiments PRIVATE
+  closed_loop_runner.cpp
   experiment_cli.cpp
   experiment_output.cpp
   metrics.cpp
@@ -25,4 +26,5 @@ target_sources(qsddre_experiments PRIVATE
   plots.cpp
   provenance.cpp
   scenario.cpp
-  table.cpp)
+  table.cpp
+  time_series.cpp)

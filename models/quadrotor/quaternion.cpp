@@ -6,6 +6,13 @@
 
 namespace qsddre::quadrotor {
 
+namespace {
+// |sin(pitch)| from which the inverse of Eq. (5) switches to its gimbal-lock
+// branch: 1 - 4 eps, i.e. |cos(pitch)| < 4e-8, where the error of the generic
+// formula (~eps / |cos(pitch)|) and of the lock branch (~|cos(pitch)|) meet.
+constexpr double kGimbalLockSinPitch = 1.0 - 8.9e-16;
+}  // namespace
+
 Quaternion identity_quaternion() { return Quaternion(1.0, 0.0, 0.0, 0.0); }
 
 // Eq. (3)
@@ -50,8 +57,14 @@ Quaternion quaternion_from_euler(const Eigen::Vector3d& rpy) {
 // Inverse of Eq. (5)
 Eigen::Vector3d euler_from_quaternion(const Quaternion& q) {
   const double q0 = q(0), q1 = q(1), q2 = q(2), q3 = q(3);
+  const double sin_pitch = std::clamp(2 * (q0 * q2 - q1 * q3), -1.0, 1.0);
+  const double pitch = std::asin(sin_pitch);
+  if (std::abs(sin_pitch) >= kGimbalLockSinPitch) {
+    // Gimbal lock: both atan2 arguments are round-off; only yaw -+ roll is
+    // defined. Roll = 0, yaw = 2 atan2(q3, q0) (from Eq. 5 at pitch = +-pi/2).
+    return Eigen::Vector3d(0.0, pitch, std::remainder(2.0 * std::atan2(q3, q0), 2.0 * std::acos(-1.0)));
+  }
   const double roll = std::atan2(2 * (q0 * q1 + q2 * q3), q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3);
-  const double pitch = std::asin(std::clamp(2 * (q0 * q2 - q1 * q3), -1.0, 1.0));
   const double yaw = std::atan2(2 * (q0 * q3 + q1 * q2), q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3);
   return Eigen::Vector3d(roll, pitch, yaw);
 }

@@ -49,7 +49,10 @@ using Quaternion = Eigen::Vector4d;  ///< [q0, q1, q2, q3], scalar first
 
 /// Inverse of Eq. (5), the paper's atan2/asin formula; the asin argument is
 /// clamped to [-1, 1] so round-off never yields NaN. Pitch in [-pi/2, pi/2],
-/// roll and yaw in [-pi, pi]. Same result for q and -q.
+/// roll and yaw in [-pi, pi]. Same result for q and -q. At gimbal lock
+/// (|sin(pitch)| within 4 eps of 1), where only yaw -+ roll is defined and the
+/// formula's atan2 arguments are pure round-off, it returns roll = 0 and
+/// yaw = 2 atan2(q3, q0).
 [[nodiscard]] Eigen::Vector3d euler_from_quaternion(const Quaternion& q);
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll), computed from the elementary rotations

@@ -1,5 +1,7 @@
 #include "models/quadrotor/rigid_body_dynamics.hpp"
 
+#include <Eigen/Geometry>
+
 namespace qsddre::quadrotor {
 
 // Eqs. (7) and (9)
