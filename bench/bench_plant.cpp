@@ -69,11 +69,14 @@ BENCHMARK_CAPTURE(BM_ControlInterval, rk4, "rk4");
 BENCHMARK_CAPTURE(BM_ControlInterval, cvode, "cvode");
 
 /// 10 s hover at 1 kHz control, log at 100 Hz: 10000 intervals.
-void BM_ClosedLoopHover10s(benchmark::State& state, const char* integrator_name) {
+/// max_step_scale multiplies rk4's default max_step_s = 1 ms: 1 + 1e-9 keeps
+/// it at one step per interval when (k+1)/f - k/f rounds a few ulps above 1/f.
+void BM_ClosedLoopHover10s(benchmark::State& state, const char* integrator_name, double max_step_scale) {
   quadrotor::QuaternionPlant plant;
   control::HoverController hover(plant.parameters(), control::PlantKind::Quaternion);
   experiments::ClosedLoopOptions options;
   options.integrator = integrator_name;
+  options.integrator_options.max_step_s *= max_step_scale;
   experiments::ClosedLoopRunner runner(plant, hover, options);
   const Eigen::VectorXd x0 = plant.rest_state(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero());
   long rhs = 0;
@@ -84,7 +87,8 @@ void BM_ClosedLoopHover10s(benchmark::State& state, const char* integrator_name)
   }
   state.counters["rhs_per_run"] = static_cast<double>(rhs);
 }
-BENCHMARK_CAPTURE(BM_ClosedLoopHover10s, rk4, "rk4")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ClosedLoopHover10s, cvode, "cvode")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHover10s, rk4, "rk4", 1.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHover10s, rk4_one_step_per_interval, "rk4", 1.0 + 1e-9)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHover10s, cvode, "cvode", 1.0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
