@@ -95,10 +95,17 @@ struct RiccatiSolverOptions {
   CareMethod care_method = CareMethod::Schur;
   WarmStart warm_start = WarmStart::On;
   double imaginary_axis_tolerance = 1e-10;  ///< relative to ||H||
+  /// Closed-form solvers: a first-order rounding-error estimate of K (relative,
+  /// diagnostics.error_estimate) above this is InaccurateResult, not success.
+  double max_error_estimate = 1e-8;
   // backward-* solvers
-  double max_step_s = 1e-3;            ///< backward-rk4: maximum step in tau
-  double relative_tolerance = 1e-10;   ///< backward-cvode rtol
-  double absolute_tolerance = 1e-12;   ///< backward-cvode atol
+  /// backward-rk4: maximum step in tau. 1e-4 s: at 1e-3 s RK4 is ~1e-7
+  /// accurate on the orientation subsystem (rates ~17 /s) and says so.
+  double max_step_s = 1e-4;
+  /// backward-cvode rtol/atol. CVODE's global error is ~10-30x rtol; 1e-11
+  /// keeps its own error estimate below max_error_estimate on the quadrotor.
+  double relative_tolerance = 1e-11;
+  double absolute_tolerance = 1e-13;
   // state-transition-stepped
   double subinterval_s = 0.0;          ///< 0 = chosen from the Hamiltonian's spectrum
 };

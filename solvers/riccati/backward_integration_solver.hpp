@@ -1,0 +1,76 @@
+#pragma once
+// `backward-rk4` and `backward-cvode`: the DRE (paper Eq. 15) integrated from
+// tf back to t, i.e. forward in tau = tf - t from P(0) = F to the horizon, as
+// an OdeSystem on the packed upper triangle (riccati_ode.hpp), by a registered
+// integrator (solvers/ode).
+//
+// Each vouches for its answer with a second, cheaper run that it compares to
+// (diagnostics.error_estimate, relative to ||K||_F):
+//   backward-rk4    step doubling: the answer uses steps h <= max_step_s (the
+//                   horizon in two halves of ceil(horizon / (2 max_step_s))
+//                   equal steps each), the comparison run steps of 2h; for a
+//                   fourth-order method err(h) ~ ||K_h - K_2h|| / (2^4 - 1)
+//                   (Richardson).
+//   backward-cvode  tolerance proportionality: the answer uses rtol/atol, the
+//                   comparison 10 rtol / 10 atol; err(tight) <= ||K_tight -
+//                   K_loose|| / (rho - 1) when the loose error is rho times
+//                   the tight one; rho >= 2 is assumed: estimate = the
+//                   difference. Tolerance proportionality weakens near
+//                   CVODE's rounding floor (rtol <~ 1e-12). CVODE's global
+//                   error is ~10-30x rtol, so at the default rtol = 1e-10 the
+//                   estimate is near the 1e-8 acceptance threshold and the
+//                   fast orientation subsystem is reported InaccurateResult.
+// An estimate above options.max_error_estimate is InaccurateResult (typical:
+// a stiff problem with too long a step); an integrator failure is
+// IntegratorFailure carrying the integrator's message. The integrators, their
+// memory (CVODE) and every workspace are created at construction, so for the
+// fixed 6 x 3 size a call does not allocate (failure messages excepted).
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "solvers/ode/integrator.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/riccati_ode.hpp"
+
+namespace qsddre::riccati {
+
+enum class BackwardIntegrator { Rk4, Cvode };
+
+template <int N, int M>
+class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> {
+ public:
+  using Base = FiniteHorizonRiccatiSolver<N, M>;
+  using typename Base::Problem;
+  using typename Base::Result;
+  using MatN = Eigen::Matrix<double, N, N>;
+
+  BackwardIntegrationSolver(BackwardIntegrator integrator, const RiccatiSolverOptions& options);
+  [[nodiscard]] std::string_view name() const override;
+
+ protected:
+  void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+
+ private:
+  void resize(Eigen::Index n);
+  /// Integrates state from tau = 0 to horizon_s in `pieces` equal calls.
+  ode::IntegrationResult run(ode::Integrator& integrator, double horizon_s, int pieces, Eigen::VectorXd& state);
+
+  BackwardIntegrator kind_;
+  RiccatiSolverOptions options_;
+  std::unique_ptr<ode::Integrator> answer_integrator_;
+  std::unique_ptr<ode::Integrator> comparison_integrator_;
+  int answer_pieces_;
+  RiccatiOde<N> ode_;
+  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
+  Eigen::Matrix<double, M, N> rinv_bt_;
+  MatN S_, K_comparison_;
+  Eigen::VectorXd answer_state_, comparison_state_;
+};
+
+extern template class BackwardIntegrationSolver<Eigen::Dynamic, Eigen::Dynamic>;
+extern template class BackwardIntegrationSolver<6, 3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,162 @@
+// Davison–Maki, one-shot and stepped; see state_transition_solver.hpp.
+#include "solvers/riccati/state_transition_solver.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace qsddre::riccati {
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
+// ||exp|| beyond sqrt(DBL_MAX): products with it may overflow; report instead.
+constexpr double kMaxExponentialNorm = 1.3407807929942596e154;
+// K is a fixed point of the sub-interval map to rounding once it changes by
+// no more than a few units in the last place.
+constexpr double kFixedPointTolerance = 8 * std::numeric_limits<double>::epsilon();
+
+}  // namespace
+
+template <int N, int M>
+StateTransitionSolver<N, M>::StateTransitionSolver(DavisonMaki variant, const RiccatiSolverOptions& options)
+    : variant_(variant), options_(options) {
+  if (N != Eigen::Dynamic) resize(N);
+}
+
+template <int N, int M>
+std::string_view StateTransitionSolver<N, M>::name() const {
+  return variant_ == DavisonMaki::OneShot ? "state-transition" : "state-transition-stepped";
+}
+
+template <int N, int M>
+void StateTransitionSolver<N, M>::resize(Eigen::Index n) {
+  if (X_.rows() == n && Hf_.rows() == 2 * n) return;
+  Hf_.setZero(2 * n, 2 * n);
+  Hf_dt_.setZero(2 * n, 2 * n);
+  Phi_.setZero(2 * n, 2 * n);
+  X_.setZero(n, n);
+  Y_.setZero(n, n);
+  X_inverse_.setZero(n, n);
+  K_next_.setZero(n, n);
+}
+
+template <int N, int M>
+long StateTransitionSolver<N, M>::subinterval_count(double horizon_s, Result& result) {
+  if (variant_ == DavisonMaki::OneShot) return 1;
+  double max_subinterval_s = options_.subinterval_s;
+  if (!(max_subinterval_s > 0.0)) {
+    // Every mode of exp(Hf dt) grows by at most e: dt <= 1 / max |Re lambda(Hf)|.
+    eigen_.compute(Hf_, /*computeEigenvectors=*/false);
+    if (eigen_.info() != Eigen::Success) {
+      result.status = RiccatiStatus::NotConverged;
+      result.message = std::string(name()) + ": eigenvalues of the Hamiltonian did not converge";
+      return 0;
+    }
+    const double abscissa = eigen_.eigenvalues().real().cwiseAbs().maxCoeff();
+    max_subinterval_s = abscissa > 0.0 ? 1.0 / abscissa : horizon_s;
+  }
+  const double count = std::ceil(horizon_s / max_subinterval_s);
+  if (!(count <= static_cast<double>(kMaxSubintervals))) {
+    std::ostringstream os;
+    os << name() << ": horizon_s = " << horizon_s << " needs " << count << " sub-intervals of at most "
+       << max_subinterval_s << " s, more than " << kMaxSubintervals;
+    result.status = RiccatiStatus::NotConverged;
+    result.message = os.str();
+    return 0;
+  }
+  return std::max(1L, static_cast<long>(count));
+}
+
+template <int N, int M>
+void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, Result& result) {
+  const Eigen::Index n = p.A.rows();
+  resize(n);
+  result.K = p.F;
+  if (horizon_s == 0.0) {
+    result.diagnostics.error_estimate = 0.0;
+    return;
+  }
+  r_factor_.compute(p.R);
+  rinv_bt_ = r_factor_.solve(p.B.transpose());
+  // Hf = [[-A, S], [Q, A^T]] = -H: d/dtau [X; Y] = Hf [X; Y].
+  Hf_.topLeftCorner(n, n) = -p.A;
+  Hf_.topRightCorner(n, n).noalias() = p.B * rinv_bt_;
+  Hf_.bottomLeftCorner(n, n) = p.Q;
+  Hf_.bottomRightCorner(n, n) = p.A.transpose();
+
+  const long count = subinterval_count(horizon_s, result);
+  if (count == 0) return;
+  const double dt = horizon_s / static_cast<double>(count);
+  Hf_dt_ = Hf_ * dt;
+  Phi_ = Hf_dt_.exp();
+  const double phi_norm = Phi_.norm();
+  result.diagnostics.exponential_norm = phi_norm;
+  std::ostringstream os;
+  os.precision(3);
+  if (!std::isfinite(phi_norm) || phi_norm > kMaxExponentialNorm) {
+    os << name() << ": ||exp(-H dt)||_F = " << phi_norm << " at dt = " << dt << " s (horizon_s = " << horizon_s
+       << ") exceeds " << kMaxExponentialNorm;
+    if (variant_ == DavisonMaki::OneShot) os << "; use state-transition-stepped for long horizons";
+    result.status = RiccatiStatus::ExponentialOverflow;
+    result.message = os.str();
+    return;
+  }
+
+  // Eq. (15) via [X; Y] = exp(-H dt) [I; K], K <- Y X^-1, per sub-interval.
+  const double relative_rounding = 2.0 * static_cast<double>(n) * kUnitRoundoff * phi_norm;
+  double estimate = 0.0, max_asymmetry = 0.0, min_rcond = std::numeric_limits<double>::infinity();
+  long stepped = 0;
+  for (long step = 0; step < count; ++step) {
+    X_ = Phi_.topLeftCorner(n, n);
+    X_.noalias() += Phi_.topRightCorner(n, n) * result.K;
+    Y_ = Phi_.bottomLeftCorner(n, n);
+    Y_.noalias() += Phi_.bottomRightCorner(n, n) * result.K;
+    lu_.compute(X_);
+    const double rcond = lu_.rcond();
+    min_rcond = std::min(min_rcond, rcond);
+    ++stepped;
+    if (!(rcond > kUnitRoundoff)) {
+      os << name() << ": X = Phi11 + Phi12 K is numerically singular (rcond " << rcond << ") in sub-interval "
+         << step + 1 << " of " << count << " (dt = " << dt << " s, ||exp(-H dt)||_F = " << phi_norm << ")";
+      result.status = RiccatiStatus::InaccurateResult;
+      result.message = os.str();
+      result.diagnostics.rcond_u11 = min_rcond;
+      result.diagnostics.iterations = static_cast<int>(stepped);
+      return;
+    }
+    X_inverse_ = lu_.inverse();
+    K_next_.noalias() = Y_ * X_inverse_;
+    max_asymmetry = std::max(max_asymmetry, (K_next_ - K_next_.transpose()).norm() /
+                                                std::max(K_next_.norm(), std::numeric_limits<double>::min()));
+    // First-order perturbation of Y X^-1 by the exponential's rounding.
+    estimate += relative_rounding * (1.0 + result.K.norm()) * (1.0 + K_next_.norm()) * X_inverse_.norm();
+    const double change = (K_next_ - result.K).norm();
+    result.K = 0.5 * (K_next_ + K_next_.transpose());
+    if (change <= kFixedPointTolerance * result.K.norm()) break;  // fixed point: later steps reproduce K
+  }
+  estimate = estimate / std::max(result.K.norm(), std::numeric_limits<double>::min());
+  // Two signals; either may vouch. The first-order bound is rigorous to first
+  // order but blind to block scaling (||S|| >> ||Q|| makes ||exp|| large
+  // without hurting K); the asymmetry of Y X^-1 measures the rounding error
+  // actually committed (exact K is symmetric; an unstructured error E gives
+  // ||E - E^T|| ~ sqrt(2) ||E||). It says nothing for n = 1, where the bound is tight.
+  if (n > 1) estimate = std::min(estimate, max_asymmetry);
+  result.diagnostics.error_estimate = estimate;
+  result.diagnostics.rcond_u11 = min_rcond;
+  result.diagnostics.iterations = static_cast<int>(stepped);
+  if (!(estimate <= options_.max_error_estimate)) {
+    os << name() << ": estimated relative error of K " << estimate << " exceeds max_error_estimate "
+       << options_.max_error_estimate << " (horizon_s = " << horizon_s << ", ||exp(-H dt)||_F = " << phi_norm
+       << " at dt = " << dt << " s, min rcond(X) = " << min_rcond << ", asymmetry of Y X^-1 " << max_asymmetry << ")";
+    if (variant_ == DavisonMaki::OneShot) os << "; use state-transition-stepped for long horizons";
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message = os.str();
+  }
+}
+
+template class StateTransitionSolver<Eigen::Dynamic, Eigen::Dynamic>;
+template class StateTransitionSolver<6, 3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,3 @@
+qsddre_add_test(test_riccati_integration
+  SOURCES test_scalar_analytic.cpp test_quadrotor_agreement.cpp
+  LIBS qsddre::solvers)
