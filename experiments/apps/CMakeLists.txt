@@ -9,3 +9,4 @@ endfunction()
 
 qsddre_add_experiment(riccati_accuracy riccati_accuracy.cpp)
 qsddre_add_experiment(regulation regulation.cpp)
+qsddre_add_experiment(integrator_study integrator_study.cpp)

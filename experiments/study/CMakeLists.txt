@@ -1,5 +1,7 @@
 # The solver study (issue 6): problem set, accuracy evaluation.
 target_sources(qsddre_experiments PRIVATE
+  integrator_study.cpp
+  open_loop_manoeuvre.cpp
   problem_set.cpp
   quadrotor_problems.cpp
   riccati_accuracy.cpp)
