@@ -20,6 +20,7 @@ set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
 target_sources(qsddre_experiments PRIVATE
   closed_loop_runner.cpp
   experiment_cli.cpp
+  flight.cpp
   experiment_output.cpp
   metrics.cpp
   output_files.cpp

@@ -5,8 +5,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "experiments/core/output_files.hpp"
-#include "experiments/core/provenance.hpp"
+#include "experiments/core/experiment_output.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
@@ -96,16 +95,8 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
     ExperimentOutput result = run(scenario, options);
     out << result.table.markdown();
     for (const auto& note : result.notes) out << "\n" << note << "\n";
-    const auto& dir = options.out_dir;
-    write_file_atomically(dir / "table.md", result.table.markdown());
-    write_file_atomically(dir / "table.csv", result.table.csv());
-    for (const auto& [name, contents] : result.files) write_file_atomically(dir / name, contents);
-    write_file_atomically(dir / "provenance.json", provenance_json({spec.name, command_line, 0}));
-    if (options.plots && !result.plots.empty()) {
-      const PlotOutcome plotted = write_plots(dir, "figures.gp", result.plots);
-      if (!plotted.ran) err << spec.name << ": warning: " << plotted.warning << "\n";
-    }
-    err << spec.name << ": results in " << dir.string() << "/\n";
+    write_experiment_output(options.out_dir, result, {spec.name, command_line, 0}, options.plots, err);
+    err << spec.name << ": results in " << options.out_dir.string() << "/\n";
   } catch (const std::exception& e) {
     err << spec.name << ": run failed: " << e.what() << "\n";
     return 1;

@@ -1,0 +1,47 @@
+#pragma once
+// One closed-loop flight of a named controller through a scenario: picks the
+// plant the controller is written for (quaternion, Eq. 9, or Euler angles),
+// builds the initial state, runs the closed-loop runner, and derives what
+// the tables and figures need: the metrics (metrics.hpp), the wall time, the
+// Riccati solver failures (SDDRE controllers), and a time series with extra
+// derived columns for the figures.
+//
+// Derived columns appended to the runner's log: roll_deg, pitch_deg, yaw_deg
+// (ZYX, inverse of Eq. 5), pitch_heading_deg (metrics.hpp: can exceed 90),
+// qw qx qy qz (attitude quaternion, either plant), body_x_{x,y,z} and
+// body_z_{x,y,z} (body axes in world frame, for attitude markers), input_norm
+// (||[T_B, tau_B]||, the integrand of the energy).
+
+#include <string>
+
+#include "experiments/core/closed_loop_runner.hpp"
+#include "experiments/core/metrics.hpp"
+#include "experiments/core/scenario.hpp"
+#include "experiments/core/time_series.hpp"
+
+namespace qsddre::experiments {
+
+struct FlightOutcome {
+  std::string controller;
+  control::PlantKind plant = control::PlantKind::Quaternion;
+  RunStatus status = RunStatus::Completed;
+  std::string message;      ///< the runner's stop message, empty when completed
+  double stop_time_s = 0.0;
+  FlightMetrics metrics;
+  double wall_time_s = 0.0;  ///< the closed-loop run only (construction excluded)
+  long solver_failures = 0;  ///< Riccati failures of both subsystems (SDDRE controllers; 0 otherwise)
+  long solver_warm_starts = 0;
+  long solver_fallbacks = 0;
+  std::string last_solver_failure;
+  TimeSeries series;         ///< runner log plus the derived columns
+  RunCounters counters;
+};
+
+/// Throws std::invalid_argument / UnknownNameError for unusable input
+/// (validated scenarios do not).
+[[nodiscard]] FlightOutcome fly(const Scenario& scenario, const std::string& controller_name);
+
+/// The closed-loop options of a scenario (rates, tf, integrator, max step).
+[[nodiscard]] ClosedLoopOptions closed_loop_options(const Scenario& scenario);
+
+}  // namespace qsddre::experiments

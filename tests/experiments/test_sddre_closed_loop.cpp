@@ -1,0 +1,73 @@
+// The SDDRE cascade in closed loop with every registered Riccati solver:
+// each converges, and the solvers that report no failure fly the same
+// trajectory (they compute the same K of the frozen problem, Eq. 15).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "experiments/core/flight.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace qe = qsddre::experiments;
+
+namespace {
+
+/// Section 7.1 scenario scaled down so every solver is cheap: a tenth of the
+/// paper's move, tf = 5 s, 50 Hz control.
+qe::Scenario small_regulation() {
+  qe::Scenario s = qe::load_scenario(qe::builtin_scenario_directory() / "regulation.json");
+  s.target.position_m = {-0.2, 0.3, 0.15};
+  s.final_time_s = s.controller.final_time_s = 5.0;
+  s.control_rate_hz = 50.0;
+  s.log_rate_hz = 50.0;
+  s.controller.solver_options.max_step_s = 1e-3;
+  return s;
+}
+
+double max_position_difference(const qe::TimeSeries& a, const qe::TimeSeries& b) {
+  EXPECT_EQ(a.row_count(), b.row_count());
+  double d = 0.0;
+  for (const char* c : {"x_m", "y_m", "z_m"}) {
+    const auto ca = a.column(c), cb = b.column(c);
+    for (std::size_t i = 0; i < std::min(ca.size(), cb.size()); ++i) d = std::max(d, std::abs(ca[i] - cb[i]));
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
+  qe::Scenario s = small_regulation();
+  s.controller.translation_solver = s.controller.orientation_solver = "lyapunov-negative";
+  const qe::FlightOutcome reference = qe::fly(s, "sddre");
+  ASSERT_EQ(reference.status, qe::RunStatus::Completed) << reference.message;
+  ASSERT_EQ(reference.solver_failures, 0);
+  for (const auto& solver : qsddre::riccati::riccati_solver_registry<6, 3>().names()) {
+    if (solver == "steady-state") continue;  // not a finite-horizon solver: it is the "sdre" controller
+    s.controller.translation_solver = s.controller.orientation_solver = solver;
+    const qe::FlightOutcome f = qe::fly(s, "sddre");
+    ASSERT_EQ(f.status, qe::RunStatus::Completed) << solver << ": " << f.message;
+    // Converged: the finite-horizon law brings a 0.39 m move to within a few mm at tf
+    // (measured 2.58 mm for every solver; a failure holds the last gain for a step, which costs little).
+    EXPECT_LT(f.metrics.position_error_mm, 5.0) << solver;
+    const double difference_m = max_position_difference(f.series, reference.series);
+    if (f.solver_failures == 0) {
+      // Same K to the solvers' own accuracy: measured max |dp| 5e-11 m for
+      // backward-cvode (rtol 1e-10) and ~1e-15 m for the closed forms and
+      // Davison-Maki; 1e-9 m is 20x the loosest of them.
+      EXPECT_LT(difference_m, 1e-9) << solver;
+    }
+    std::printf("%-26s error %.6f mm, failures %ld, max |dp| vs lyapunov-negative %.3e m, wall %.3f s\n",
+                solver.c_str(), f.metrics.position_error_mm, f.solver_failures, difference_m, f.wall_time_s);
+  }
+}
+
+TEST(SddreClosedLoop, SdreUsesTheSteadyStateGainAndDiffersFromTheFiniteHorizon) {
+  const qe::Scenario s = small_regulation();
+  const qe::FlightOutcome sddre = qe::fly(s, "sddre");
+  const qe::FlightOutcome sdre = qe::fly(s, "sdre");
+  ASSERT_EQ(sdre.status, qe::RunStatus::Completed) << sdre.message;
+  // The terminal weight F_t = 100 Q_t is what pulls the SDDRE in at tf; without it
+  // the infinite-horizon law is slower, so its final error is clearly larger.
+  EXPECT_GT(sdre.metrics.position_error_mm, 2.0 * sddre.metrics.position_error_mm);
+}

@@ -1,0 +1,112 @@
+// Controllers at their equilibrium, and the quaternion hemisphere.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models/control/controller_registry.hpp"
+#include "models/quadrotor/quaternion.hpp"
+#include "models/quadrotor/state_layout.hpp"
+
+namespace qc = qsddre::control;
+namespace qq = qsddre::quadrotor;
+
+namespace {
+
+qc::ControllerOptions paper_options() {
+  qc::ControllerOptions o;  // Section 7.1 weights
+  qc::Vector6d qt, qo;
+  qt << 0.1, 0.1, 0.1, 0.2, 0.2, 0.2;
+  qo << 2, 2, 2, 0, 0, 0;
+  o.translation.state_weight = qt.asDiagonal();
+  o.translation.terminal_weight = 100 * o.translation.state_weight;
+  o.orientation.state_weight = qo.asDiagonal();
+  o.orientation.terminal_weight = 10 * o.orientation.state_weight;
+  return o;
+}
+
+Eigen::VectorXd state_at(const qc::Controller& c, const Eigen::Vector3d& p, const Eigen::Vector3d& euler) {
+  if (c.plant_kind() == qc::PlantKind::Euler) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(qq::euler_state::kSize);
+    x.segment<3>(qq::euler_state::kPosition) = p;
+    x.segment<3>(qq::euler_state::kEuler) = euler;
+    return x;
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(qq::quaternion_state::kSize);
+  x.segment<3>(qq::quaternion_state::kPosition) = p;
+  x.segment<4>(qq::quaternion_state::kQuaternion) = qq::quaternion_from_euler(euler);
+  return x;
+}
+
+}  // namespace
+
+class EveryController : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
+  const qc::ControllerOptions options = paper_options();
+  auto controller = qc::controller_registry().create(GetParam(), options);
+  qc::Reference target;
+  target.position_m = {-2, 3, 1.5};
+  Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
+  for (double t_s : {0.0, 5.0, 10.0, 12.0}) {  // 12 s: after tf the horizon is clamped at 0
+    const auto command =
+        controller->compute(t_s, state_at(*controller, target.position_m, Eigen::Vector3d::Zero()), target, diagnostics);
+    // Zero error: u_t = 0 exactly, R3 = e3 exactly, so T_B = m g to the last bit.
+    EXPECT_DOUBLE_EQ(command.thrust_n, options.plant.mass_kg * options.plant.gravity_m_per_s2) << "t = " << t_s;
+    EXPECT_EQ(command.torque_nm, Eigen::Vector3d::Zero()) << "t = " << t_s;
+  }
+}
+
+TEST_P(EveryController, DiagnosticsAreFinite) {
+  auto controller = qc::controller_registry().create(GetParam(), paper_options());
+  qc::Reference target;
+  target.position_m = {-2, 3, 1.5};
+  Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
+  diagnostics.setConstant(std::nan(""));
+  const auto command = controller->compute(0.0, state_at(*controller, {0, 0, 0}, {0.1, -0.2, 0.3}), target, diagnostics);
+  EXPECT_TRUE(std::isfinite(command.thrust_n));
+  EXPECT_TRUE(command.torque_nm.allFinite());
+  // Residuals are NaN where a solver has no residual to report (documented NaN = not applicable).
+  const std::vector<std::string> names = controller->diagnostic_names();
+  for (Eigen::Index i = 0; i < diagnostics.size(); ++i) {
+    const std::string& name = names[static_cast<std::size_t>(i)];
+    if (name.find("residual") == std::string::npos) {
+      EXPECT_TRUE(std::isfinite(diagnostics(i))) << name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, EveryController, ::testing::Values("pd", "sddre", "sdre", "smc"));
+
+TEST(ControllerRegistry, ListsTheBuiltinsSortedAndRoundTrips) {
+  const auto names = qc::controller_registry().names();
+  EXPECT_EQ(names, (std::vector<std::string>{"pd", "sddre", "sdre", "smc"}));
+  for (const auto& n : names) EXPECT_EQ(qc::controller_registry().create(n, paper_options())->name(), n);
+}
+
+TEST(SddreController, QAndMinusQGiveTheSameCommand) {
+  for (const char* name : {"sddre", "sdre"}) {
+    auto controller = qc::controller_registry().create(name, paper_options());
+    qc::Reference target;
+    target.position_m = {-2, 3, 1.5};
+    Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
+    Eigen::VectorXd x = state_at(*controller, {0.3, -0.2, 0.5}, {0.4, -0.7, 2.5});
+    x.segment<3>(qq::quaternion_state::kVelocity) << 0.5, -0.1, 0.2;
+    x.segment<3>(qq::quaternion_state::kBodyRate) << 0.3, 0.2, -0.4;
+    Eigen::VectorXd x_flipped = x;
+    x_flipped.segment<4>(qq::quaternion_state::kQuaternion) *= -1.0;
+    const auto a = controller->compute(1.0, x, target, diagnostics);
+    controller->reset();
+    const auto b = controller->compute(1.0, x_flipped, target, diagnostics);
+    // The hemisphere step maps -q back to q exactly (a sign flip), so both
+    // commands come from bit-identical inputs.
+    EXPECT_EQ(a.thrust_n, b.thrust_n) << name;
+    EXPECT_EQ(a.torque_nm, b.torque_nm) << name;
+    EXPECT_GT(a.torque_nm.norm(), 1e-3) << name;  // a real command, not a trivial zero
+  }
+}
+
+TEST(SddreController, UnknownSolverNameThrowsListingTheChoices) {
+  qc::ControllerOptions o = paper_options();
+  o.translation_solver = "no-such-solver";
+  EXPECT_THROW((void)qc::controller_registry().create("sddre", o), qsddre::UnknownNameError);
+}
