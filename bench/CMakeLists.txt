@@ -11,3 +11,4 @@ endfunction()
 
 qsddre_add_bench(bench_core SOURCES bench_core.cpp LIBS qsddre::experiments)
 qsddre_add_bench(bench_plant SOURCES bench_plant.cpp LIBS qsddre::experiments)
+qsddre_add_bench(bench_controllers SOURCES bench_controllers.cpp LIBS qsddre::experiments)
