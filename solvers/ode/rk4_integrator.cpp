@@ -17,7 +17,9 @@ Rk4Integrator::Rk4Integrator(const IntegratorOptions& options)
 }
 
 long Rk4Integrator::step_count(double t0, double t1) const {
-  const double steps = std::ceil(std::abs(t1 - t0) / max_step_s_);
+  // An interval a few ulps longer than max_step_s (e.g. (k+1)/f - k/f with
+  // max_step_s = 1/f) is still one step: the ratio is shaved by 1e-12 relative.
+  const double steps = std::ceil(std::abs(t1 - t0) / max_step_s_ * (1.0 - 1e-12));
   // Saturate instead of overflowing long; do_integrate reports TooMuchWork.
   if (steps >= 9.0e18) return std::numeric_limits<long>::max();
   return std::max(1L, static_cast<long>(steps));

@@ -41,6 +41,9 @@ TEST(Rk4, SplitsIntoEqualStepsNoLongerThanTheMaximum) {
   EXPECT_EQ(rk4.step_count(1.0, 0.0), 4);   // backward: same count
   EXPECT_EQ(rk4.step_count(0.0, 0.3), 1);
   EXPECT_EQ(rk4.step_count(0.0, 1e-12), 1);
+  // A 1 ms control interval computed as (k+1)/f - k/f may exceed 1/f by ulps.
+  Rk4Integrator per_interval(with_step(1e-3));
+  for (int k = 0; k < 1000; ++k) EXPECT_EQ(per_interval.step_count(k * 1e-3, (k + 1) * 1e-3), 1) << k;
 }
 
 double final_error(const OdeSystem& system, double max_step_s, double t1, const Eigen::VectorXd& x0,

@@ -69,10 +69,12 @@ TEST(ScalarAnalytic, BackwardRk4To1e12AtAFineStep) {
   }
 }
 
-TEST(ScalarAnalytic, BackwardRk4ErrorEstimateIsHonestAtTheDefaultStep) {
+TEST(ScalarAnalytic, BackwardRk4ErrorEstimateIsHonestAtACoarseStep) {
   // At max_step_s = 1e-3 RK4 is not 1e-12 accurate on the fast transient of
   // f = 20 (7.8e-10), but its step-doubling estimate says so.
-  BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Rk4, {});
+  RiccatiSolverOptions options;
+  options.max_step_s = 1e-3;
+  BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Rk4, options);
   for (const auto& c : kScalarCases) {
     for (double tau : kScalarHorizons) {
       const auto r = solver.solve(c.problem(), tau);
