@@ -48,7 +48,8 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
                         std::ostream& out, std::ostream& err) {
   ExperimentOptions options;
   options.out_dir = std::filesystem::path("results") / spec.name;
-  options.scenario_file = builtin_scenario_directory() / (spec.name + ".json");
+  options.scenario_file =
+      builtin_scenario_directory() / (spec.default_scenario.empty() ? spec.name + ".json" : spec.default_scenario);
   bool no_plots = false;
 
   CLI::App app(spec.description, spec.name);

@@ -53,6 +53,8 @@ struct ExperimentSpec {
   std::string description;  ///< one line for --help
   /// Makes the scenario cheaper for --quick (CI); applied after loading.
   std::function<void(Scenario&)> make_quick;
+  /// Default --scenario file name in experiments/scenarios (empty: <name>.json).
+  std::string default_scenario;
 };
 
 using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, const ExperimentOptions& options)>;
