@@ -1,0 +1,52 @@
+// closed_loop_matrix (issue 6): the SDDRE cascade with every registered
+// Riccati solver x every integrator on the regulation and Cobra scenarios.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "experiments/core/experiment_output.hpp"
+#include "experiments/study/closed_loop_matrix.hpp"
+#include "solvers/ode/integrator.hpp"
+
+namespace qe = qsddre::experiments;
+
+int main(int argc, char** argv) {
+  auto& solvers = qsddre::riccati::riccati_solver_registry<6, 3>();
+  std::filesystem::path out_dir = "results/closed_loop_matrix";
+  bool quick = false;
+  qe::MatrixOptions options;
+  options.solvers = solvers.names();
+  options.integrators = qsddre::ode::integrator_registry().names();
+  CLI::App app("SDDRE closed loop with every Riccati solver x every integrator", "closed_loop_matrix");
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_flag("--quick", quick, "2 s flights at 100 Hz control (every solver and integrator still flies), for CI");
+  app.add_option("--gain-samples", options.gain_samples, "states sampled along each trajectory for the gain check")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  app.footer("Solvers: " + solvers.joined_names() + "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::vector<qe::MatrixRow> rows;
+    for (const char* name : {"regulation", "cobra"}) {
+      qe::Scenario scenario = qe::load_scenario(qe::builtin_scenario_directory() / (std::string(name) + ".json"));
+      if (quick) {
+        // Shorter and coarser, but the horizon still runs to the scenario's tf.
+        scenario.control_rate_hz = 100.0;
+        scenario.log_rate_hz = 20.0;
+        scenario.final_time_s = 2.0;
+        scenario.controller.final_time_s = 2.0;
+        options.gain_samples = std::min(options.gain_samples, 5);
+      }
+      std::cerr << "closed_loop_matrix: " << name << ": " << options.solvers.size() << " solvers x "
+                << options.integrators.size() << " integrators" << (quick ? " (quick)" : "") << "\n";
+      for (auto& r : qe::run_closed_loop_matrix(scenario, options)) rows.push_back(std::move(r));
+    }
+    qe::ExperimentOutput output(qe::closed_loop_matrix_table(rows));
+    std::cout << output.table.markdown();
+    qe::write_experiment_output(out_dir, output, {"closed_loop_matrix", std::vector<std::string>(argv, argv + argc), 0},
+                                false, std::cerr);
+    std::cerr << "closed_loop_matrix: results in " << out_dir.string() << "/\n";
+  } catch (const std::exception& e) {
+    std::cerr << "closed_loop_matrix: run failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

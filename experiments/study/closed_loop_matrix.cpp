@@ -1,0 +1,118 @@
+#include "experiments/study/closed_loop_matrix.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "experiments/core/flight.hpp"
+#include "models/quadrotor/quaternion.hpp"
+#include "models/quadrotor/sdc_factorisation.hpp"
+#include "solvers/riccati/reference_solution.hpp"
+
+namespace qsddre::experiments {
+
+namespace {
+
+namespace qs = quadrotor::quaternion_state;
+
+Eigen::MatrixXd gain(const riccati::DynamicProblem& p, const Eigen::MatrixXd& K) {
+  return p.R.llt().solve(p.B.transpose() * K);
+}
+
+// The frozen problems the cascade solves at logged state x and time t: the
+// SDC matrices of Section 6 with the scenario's weights. The attitude is taken
+// in the hemisphere q0 >= 0 (the controller picks the hemisphere closest to
+// q_des, which is the same one away from large attitude errors).
+struct SampledProblems {
+  riccati::DynamicProblem translation, orientation;
+};
+
+SampledProblems problems_at(const Scenario& s, const quadrotor::QuaternionState& x_logged) {
+  quadrotor::QuaternionState x = x_logged;
+  if (x(qs::kQuaternion) < 0.0) x.segment<4>(qs::kQuaternion) *= -1.0;
+  const auto& c = s.controller;
+  const auto t = quadrotor::translation_sdc(c.plant, x, c.sdc);
+  const auto o = quadrotor::orientation_sdc(c.plant, x, c.sdc);
+  return {{t.state_matrix, t.input_matrix, c.translation.state_weight, c.translation.input_weight,
+           c.translation.terminal_weight},
+          {o.state_matrix, o.input_matrix, c.orientation.state_weight, c.orientation.input_weight,
+           c.orientation.terminal_weight}};
+}
+
+// Largest gain difference of `solver_name` against the reference over
+// `samples` logged states spread evenly along the series, relative to the
+// largest reference gain along the way: max ||G - G_ref||_F / max ||G_ref||_F.
+// (Pointwise relative errors are meaningless where G_ref = 0, as for the
+// orientation subsystem at tf, where K = F_o has no rate block.)
+std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSeries& series,
+                                                const std::string& solver_name, int samples) {
+  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto solver = registry.create(solver_name, s.controller.solver_options);
+  const std::size_t t_col = series.column_index("t_s"), first = series.column_index("x_m");
+  struct Worst {
+    double difference = 0.0, scale = 0.0;
+    void add(const riccati::DynamicProblem& problem, const riccati::ReferenceSolution& ref, const Eigen::MatrixXd& K,
+             bool ok) {
+      const Eigen::MatrixXd g_ref = gain(problem, ref.K);
+      scale = std::max(scale, g_ref.norm());
+      difference = ok && ref.ok ? std::max(difference, (gain(problem, K) - g_ref).norm())
+                                : std::numeric_limits<double>::infinity();
+    }
+    [[nodiscard]] double relative() const { return scale > 0.0 ? difference / scale : difference; }
+  } translation, orientation;
+  const std::size_t rows = series.row_count();
+  for (int k = 0; k < samples && rows > 0; ++k) {
+    const std::size_t r = (rows - 1) * static_cast<std::size_t>(k) / std::max(1, samples - 1);
+    quadrotor::QuaternionState x;
+    for (int i = 0; i < qs::kSize; ++i) x(i) = series.value(r, first + i);
+    const double horizon_s = std::max(s.final_time_s - series.value(r, t_col), 0.0);
+    const SampledProblems p = problems_at(s, x);
+    for (auto [problem, worst] : {std::pair{&p.translation, &translation}, std::pair{&p.orientation, &orientation}}) {
+      const auto ref = riccati::reference_riccati_solution(*problem, horizon_s);
+      const auto got = solver->solve(*problem, horizon_s);
+      worst->add(*problem, ref, got.K, got.ok());
+    }
+  }
+  return {translation.relative(), orientation.relative()};
+}
+
+}  // namespace
+
+std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const MatrixOptions& options) {
+  std::vector<MatrixRow> rows;
+  for (const auto& solver : options.solvers) {
+    for (const auto& integrator : options.integrators) {
+      Scenario s = scenario;
+      s.controller.translation_solver = s.controller.orientation_solver = solver;
+      s.integrator = integrator;
+      const FlightOutcome flown = fly(s, "sddre");
+      MatrixRow row;
+      row.scenario = scenario.name;
+      row.solver = solver;
+      row.integrator = integrator;
+      row.status = std::string(to_string(flown.status));
+      row.position_error_mm = flown.metrics.position_error_mm;
+      row.energy = flown.metrics.energy;
+      row.solver_failures = flown.solver_failures;
+      row.solver_fallbacks = flown.solver_fallbacks;
+      row.wall_time_per_simulated_s = flown.wall_time_s / std::max(flown.stop_time_s, 1e-9);
+      std::tie(row.max_translation_gain_difference, row.max_orientation_gain_difference) =
+          gain_difference_along(s, flown.series, solver, options.gain_samples);
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
+Table closed_loop_matrix_table(const std::vector<MatrixRow>& rows) {
+  Table t({"scenario", "solver", "integrator", "status", "position_error_mm", "energy",
+           "max_translation_gain_difference", "max_orientation_gain_difference", "solver_failures",
+           "solver_fallbacks", "wall_time_per_simulated_s"});
+  for (const auto& r : rows)
+    t.add_row({r.scenario, r.solver, r.integrator, r.status, Table::number(r.position_error_mm, 4),
+               Table::number(r.energy, 6), Table::number(r.max_translation_gain_difference, 3),
+               Table::number(r.max_orientation_gain_difference, 3), std::to_string(r.solver_failures),
+               std::to_string(r.solver_fallbacks), Table::number(r.wall_time_per_simulated_s, 3)});
+  return t;
+}
+
+}  // namespace qsddre::experiments
