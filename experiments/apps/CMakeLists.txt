@@ -9,6 +9,7 @@ endfunction()
 
 qsddre_add_experiment(riccati_accuracy riccati_accuracy.cpp)
 qsddre_add_experiment(regulation regulation.cpp)
+qsddre_add_experiment(riccati_solve riccati_solve.cpp)
 qsddre_add_experiment(integrator_study integrator_study.cpp)
 qsddre_add_experiment(cobra cobra.cpp)
 qsddre_add_experiment(ambiguities ambiguities.cpp)

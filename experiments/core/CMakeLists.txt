@@ -22,6 +22,7 @@ target_sources(qsddre_experiments PRIVATE
   experiment_cli.cpp
   flight.cpp
   experiment_output.cpp
+  matrix_file.cpp
   metrics.cpp
   output_files.cpp
   plots.cpp

@@ -4,6 +4,12 @@ qsddre_add_test(test_scenario SOURCES test_scenario.cpp LIBS qsddre::experiments
 qsddre_add_test(test_closed_loop_runner SOURCES test_closed_loop_runner.cpp LIBS qsddre::experiments)
 qsddre_add_test(test_runner_allocations SOURCES test_runner_allocations.cpp LIBS qsddre::experiments)
 qsddre_add_test(test_sddre_closed_loop SOURCES test_sddre_closed_loop.cpp LIBS qsddre::experiments)
+qsddre_add_test(test_matrix_file SOURCES test_matrix_file.cpp LIBS qsddre::experiments)
+if(TARGET riccati_solve)
+  qsddre_add_test(test_riccati_solve_cli SOURCES test_riccati_solve_cli.cpp LIBS qsddre::experiments)
+  target_compile_definitions(test_riccati_solve_cli PRIVATE QSDDRE_RICCATI_SOLVE="$<TARGET_FILE:riccati_solve>")
+  add_dependencies(test_riccati_solve_cli riccati_solve)
+endif()
 qsddre_add_test(test_regulation_answer_file SOURCES test_regulation_answer_file.cpp LIBS qsddre::experiments)
 target_compile_definitions(test_regulation_answer_file PRIVATE QSDDRE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
