@@ -26,6 +26,7 @@ std::string_view to_string(RiccatiStatus status) {
     case RiccatiStatus::LossOfSymmetry: return "loss-of-symmetry";
     case RiccatiStatus::LossOfDefiniteness: return "loss-of-definiteness";
     case RiccatiStatus::InaccurateResult: return "inaccurate-result";
+    case RiccatiStatus::SingularLyapunovOperator: return "singular-lyapunov-operator";
   }
   return "unknown";
 }
@@ -39,6 +40,18 @@ namespace {
 template <class Mat>
 double relative_asymmetry(const Mat& X) {
   return (X - X.transpose()).norm() / std::max(1.0, X.norm());
+}
+
+// Fast sufficient test for positive semidefiniteness: a pivoted LDL^T
+// factorisation of the symmetric part with no negative pivot (exact for the
+// factorised matrix up to rounding). Callers fall back to the eigenvalue test
+// (the definition) when it does not certify, so decisions are unchanged; it
+// only saves the 6x6 eigensolver (~1-2 us) on the common, clearly-PSD path.
+template <class Mat>
+bool certainly_psd(const Mat& X) {
+  using Plain = Eigen::Matrix<double, Mat::RowsAtCompileTime, Mat::ColsAtCompileTime>;
+  Eigen::LDLT<Plain> ldlt(Plain(0.5 * (X + X.transpose())));
+  return ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() >= 0.0).all();
 }
 
 template <class Mat>
@@ -100,6 +113,7 @@ bool validate(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>&
     const double asym = relative_asymmetry(X);
     if (asym > kInputSymmetryTolerance)
       return fail(s, std::string(name) + " is not symmetric: ||X - X^T||_F / ||X||_F = " + fmt(asym));
+    if (certainly_psd(X)) return true;
     const double lmin = min_symmetric_eigenvalue(X);
     if (lmin < -kPsdTolerance * std::max(1.0, X.norm()))
       return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + fmt(lmin));
@@ -123,6 +137,7 @@ void check_result(RiccatiResult<N>& r) {
     r.message = "K lost symmetry: ||K - K^T||_F / ||K||_F = " + fmt(asym);
     return;
   }
+  if (certainly_psd(r.K)) return;
   const double lmin = min_symmetric_eigenvalue(r.K);
   if (lmin < -1e-8 * std::max(1.0, r.K.norm())) {
     r.status = RiccatiStatus::LossOfDefiniteness;

@@ -51,6 +51,7 @@ enum class RiccatiStatus {
   LossOfSymmetry,            ///< result not symmetric to tolerance
   LossOfDefiniteness,        ///< result not positive semidefinite to tolerance
   InaccurateResult,          ///< own accuracy signal (residual, error estimate) too large
+  SingularLyapunovOperator,  ///< A X + X A^T + C = 0 has no unique solution (lambda_i + lambda_j ~ 0)
 };
 
 [[nodiscard]] std::string_view to_string(RiccatiStatus status);
@@ -94,7 +95,8 @@ enum class RootSign { Stabilizing, AntiStabilizing };
 struct RiccatiSolverOptions {
   CareMethod care_method = CareMethod::Schur;
   WarmStart warm_start = WarmStart::On;
-  double imaginary_axis_tolerance = 1e-10;  ///< relative to ||H||
+  /// relative to ||H||_F; 100 eps = at working precision (see CareOptions)
+  double imaginary_axis_tolerance = 100.0 * std::numeric_limits<double>::epsilon();
   /// Closed-form solvers: a first-order rounding-error estimate of K (relative,
   /// diagnostics.error_estimate) above this is InaccurateResult, not success.
   double max_error_estimate = 1e-8;

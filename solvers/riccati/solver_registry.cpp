@@ -3,12 +3,21 @@
 #include "solvers/riccati/finite_horizon_solver.hpp"
 #include "solvers/riccati/backward_integration_solver.hpp"
 #include "solvers/riccati/state_transition_solver.hpp"
+#include "solvers/riccati/closed_form_solver.hpp"
+#include "solvers/riccati/steady_state_solver.hpp"
 
 namespace qsddre::riccati {
 namespace {
 
 template <int N, int M>
 void add_builtins(RiccatiSolverRegistry<N, M>& registry) {
+  using Options = RiccatiSolverOptions;
+  registry.add("lyapunov-negative", "Section 5 closed form (Eqs. 16-22) with the negative root K_ss^- = -K_n^+",
+               [](const Options& o) { return std::make_unique<ClosedFormRiccatiSolver<N, M>>(RootSign::AntiStabilizing, o); });
+  registry.add("lyapunov-positive", "Section 5 closed form (Eqs. 16-22) with the stabilising root K_ss^+",
+               [](const Options& o) { return std::make_unique<ClosedFormRiccatiSolver<N, M>>(RootSign::Stabilizing, o); });
+  registry.add("steady-state", "infinite-horizon SDRE baseline, K = K_ss^+ for every horizon",
+               [](const Options& o) { return std::make_unique<SteadyStateRiccatiSolver<N, M>>(o); });
   registry.add("backward-rk4", "DRE integrated in tau = tf - t by rk4 (steps <= max_step_s), step-doubling error estimate",
                [](const RiccatiSolverOptions& o) { return std::make_unique<BackwardIntegrationSolver<N, M>>(BackwardIntegrator::Rk4, o); });
   registry.add("backward-cvode", "DRE integrated in tau = tf - t by CVODE BDF (rtol/atol), tolerance-proportionality error estimate",

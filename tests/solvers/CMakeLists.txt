@@ -1,4 +1,5 @@
 qsddre_add_test(test_registry SOURCES test_registry.cpp LIBS qsddre::solvers)
 add_subdirectory(ode)
 add_subdirectory(reference)
+add_subdirectory(riccati_core)
 add_subdirectory(riccati_integration)

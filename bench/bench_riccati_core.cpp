@@ -1,0 +1,231 @@
+// Riccati building blocks and every registered finite-horizon solver, with
+// SLICOT's SB02MD / SB03MD on the same inputs in the same binary (so ratios
+// are measured in one run; the host switches speed states, see README.md).
+//
+// Suites are stamped per registered solver at start-up (iterating the
+// registry), so a newly registered solver appears without editing this file:
+//   <solver>/<subsystem>/<mode>/tau:<s>
+// subsystem: translation | orientation (fixed 6x3) | n:<N> (dynamic, random)
+// mode: cold (reset() before every call: no warm start, no reuse)
+//       warm (orientation along a smooth attitude trajectory sampled at 1 kHz:
+//             a different frozen problem at every call, warm start on)
+//       same-problem (only tau changes between calls)
+// Counters: residual (diagnostics.relative_residual), error_estimate,
+// iterations (per call), fallbacks (per call), failures (per call).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "solvers/riccati/care.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/lyapunov.hpp"
+#include "tests/common/quadrotor_problems.hpp"
+#include "tests/common/slicot.hpp"
+
+namespace {
+
+namespace rc = qsddre::riccati;
+namespace qt = qsddre::testing;
+using Eigen::MatrixXd;
+
+const std::vector<double> kHorizons = {0.1, 1.0, 10.0, 100.0};
+const std::vector<int> kDynamicSizes = {6, 12, 24, 48};
+
+template <class Solver, class Result>
+void record(benchmark::State& state, const Solver& solver, const Result& last, double iterations_total) {
+  const double calls = static_cast<double>(state.iterations());
+  state.counters["residual"] = last.diagnostics.relative_residual;
+  state.counters["error_estimate"] = last.diagnostics.error_estimate;
+  state.counters["iterations"] = iterations_total / calls;
+  state.counters["fallbacks"] = static_cast<double>(solver.counters().fallbacks) / calls;
+  state.counters["failures"] = static_cast<double>(solver.counters().failures) / calls;
+  if (!last.ok()) state.SetLabel(std::string(rc::to_string(last.status)));
+}
+
+void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau) {
+  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  rc::SubsystemRiccatiSolver::Result last;
+  double iterations = 0;
+  for (auto _ : state) {
+    solver->reset();
+    last = solver->solve(problem, tau);
+    iterations += last.diagnostics.iterations;
+    benchmark::DoNotOptimize(last.K.data());
+  }
+  record(state, *solver, last, iterations);
+}
+
+void solver_warm_trajectory(benchmark::State& state, std::string name, double tau) {
+  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  // Precomputed 1 kHz samples (set-up outside the timed region).
+  std::vector<rc::SubsystemProblem> samples;
+  for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
+  (void)solver->solve(samples[0], tau);  // first call is cold
+  rc::SubsystemRiccatiSolver::Result last;
+  double iterations = 0;
+  std::size_t k = 1;
+  for (auto _ : state) {
+    last = solver->solve(samples[k], tau);
+    iterations += last.diagnostics.iterations;
+    k = k + 1 < samples.size() ? k + 1 : 0;
+    benchmark::DoNotOptimize(last.K.data());
+  }
+  record(state, *solver, last, iterations);
+}
+
+void solver_same_problem(benchmark::State& state, std::string name, rc::SubsystemProblem problem) {
+  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  (void)solver->solve(problem, 1.0);
+  rc::SubsystemRiccatiSolver::Result last;
+  double tau = 1.0;
+  for (auto _ : state) {
+    tau = tau < 5.0 ? tau + 1e-3 : 1.0;  // only the horizon changes
+    last = solver->solve(problem, tau);
+    benchmark::DoNotOptimize(last.K.data());
+  }
+  record(state, *solver, last, 0.0);
+}
+
+void solver_cold_dynamic(benchmark::State& state, std::string name, int n, double tau) {
+  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
+  const auto problem = qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n));
+  rc::DynamicRiccatiSolver::Result last;
+  double iterations = 0;
+  for (auto _ : state) {
+    solver->reset();
+    last = solver->solve(problem, tau);
+    iterations += last.diagnostics.iterations;
+    benchmark::DoNotOptimize(last.K.data());
+  }
+  record(state, *solver, last, iterations);
+}
+
+// ---- building blocks and SLICOT on the same inputs ----
+
+struct CareInput {
+  MatrixXd A, S, Q;
+};
+CareInput care_input(const std::string& which) {
+  const auto p = which == "translation"   ? qt::to_dynamic(qt::translation_problem())
+                 : which == "orientation" ? qt::to_dynamic(qt::orientation_hover())
+                                          : qt::random_stabilizable_problem(std::stoi(which), std::stoi(which) / 2, 7);
+  return {p.A, qt::input_weight_s(p.B, p.R), p.Q};
+}
+
+void care_schur(benchmark::State& state, std::string which) {
+  const CareInput in = care_input(which);
+  rc::CareSolver care(in.A.rows());
+  MatrixXd X(in.A.rows(), in.A.rows());
+  rc::CareReport report;
+  for (auto _ : state) {
+    report = care.solve_schur(in.A, in.S, in.Q, {}, X);
+    benchmark::DoNotOptimize(X.data());
+  }
+  state.counters["residual"] = report.relative_residual;
+}
+
+void care_newton_trajectory(benchmark::State& state) {
+  std::vector<CareInput> samples;
+  for (int k = 0; k < 4000; ++k) {
+    const auto p = qt::to_dynamic(qt::orientation_along_trajectory(1e-3 * k));
+    samples.push_back({p.A, qt::input_weight_s(p.B, p.R), p.Q});
+  }
+  rc::CareSolver care(6);
+  MatrixXd X(6, 6), X_previous(6, 6);
+  (void)care.solve_schur(samples[0].A, samples[0].S, samples[0].Q, {}, X_previous);
+  rc::CareReport report;
+  double iterations = 0, fallbacks = 0;
+  std::size_t k = 1;
+  for (auto _ : state) {
+    report = care.solve_newton(samples[k].A, samples[k].S, samples[k].Q, X_previous, {}, X);
+    X_previous = X;
+    iterations += report.iterations;
+    fallbacks += report.fell_back ? 1 : 0;
+    k = k + 1 < samples.size() ? k + 1 : 0;
+  }
+  state.counters["residual"] = report.relative_residual;
+  state.counters["iterations"] = iterations / static_cast<double>(state.iterations());
+  state.counters["fallbacks"] = fallbacks / static_cast<double>(state.iterations());
+}
+
+void slicot_sb02md(benchmark::State& state, std::string which) {
+  const CareInput in = care_input(which);
+  qt::SlicotCareWorkspace ws(static_cast<int>(in.A.rows()));
+  double rcond = 0;
+  rc::CareSolver check;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ws.solve(in.A, in.S, in.Q, true, rcond));
+  }
+  state.counters["residual"] = check.relative_residual(in.A, in.S, in.Q, ws.q);
+}
+
+MatrixXd lyapunov_matrix(const std::string& which) {  // the closed-loop matrix of the CARE input
+  const CareInput in = care_input(which);
+  rc::CareSolver care;
+  MatrixXd X(in.A.rows(), in.A.rows());
+  (void)care.solve_schur(in.A, in.S, in.Q, {}, X);
+  return in.A - in.S * X;
+}
+
+void lyapunov_bartels_stewart(benchmark::State& state, std::string which) {
+  const MatrixXd A = lyapunov_matrix(which);
+  const MatrixXd C = care_input(which).S;
+  rc::LyapunovSolver lyapunov(A.rows());
+  MatrixXd X(A.rows(), A.rows());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(lyapunov.solve(A, C, X).scale);
+  }
+}
+
+void slicot_sb03md(benchmark::State& state, std::string which) {
+  const MatrixXd A = lyapunov_matrix(which);
+  const MatrixXd C = care_input(which).S;
+  qt::SlicotLyapunovWorkspace ws(static_cast<int>(A.rows()));
+  double scale = 1, sep = 0, ferr = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ws.solve(A, C, scale, sep, ferr, false));
+  }
+}
+
+std::string tau_label(double tau) {
+  std::ostringstream os;
+  os << tau;
+  return os.str();
+}
+
+const bool registered = [] {
+  for (const std::string& name : rc::riccati_solver_registry<6, 3>().names()) {
+    for (double tau : kHorizons) {
+      benchmark::RegisterBenchmark((name + "/translation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
+                                   qt::translation_problem(), tau);
+      benchmark::RegisterBenchmark((name + "/orientation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
+                                   qt::orientation_hover(), tau);
+      benchmark::RegisterBenchmark((name + "/orientation/warm/tau:" + tau_label(tau)).c_str(), solver_warm_trajectory,
+                                   name, tau);
+    }
+    benchmark::RegisterBenchmark((name + "/translation/same-problem").c_str(), solver_same_problem, name,
+                                 qt::translation_problem());
+    benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,
+                                 qt::orientation_hover());
+    for (int n : kDynamicSizes)
+      for (double tau : kHorizons)
+        benchmark::RegisterBenchmark((name + "/n:" + std::to_string(n) + "/cold/tau:" + tau_label(tau)).c_str(),
+                                     solver_cold_dynamic, name, n, tau);
+  }
+  std::vector<std::string> inputs = {"translation", "orientation"};
+  for (int n : kDynamicSizes) inputs.push_back(std::to_string(n));
+  for (const auto& which : inputs) {
+    const std::string suffix = which == "translation" || which == "orientation" ? which : "n:" + which;
+    benchmark::RegisterBenchmark(("care-schur/" + suffix).c_str(), care_schur, which);
+    benchmark::RegisterBenchmark(("slicot-sb02md/" + suffix).c_str(), slicot_sb02md, which);
+    benchmark::RegisterBenchmark(("lyapunov-bartels-stewart/" + suffix).c_str(), lyapunov_bartels_stewart, which);
+    benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);
+  }
+  benchmark::RegisterBenchmark("care-newton/orientation/warm", care_newton_trajectory);
+  return true;
+}();
+
+}  // namespace

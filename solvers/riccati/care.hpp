@@ -1,0 +1,113 @@
+#pragma once
+// Continuous algebraic Riccati equation (paper Eq. 16)
+//
+//     A^T X + X A - X S X + Q = 0,      S = B R^-1 B^T,
+//
+// both roots on request:
+//   RootSign::Stabilizing      K_ss^+ : A - S X stable (Re lambda < 0)
+//   RootSign::AntiStabilizing  K_ss^- : A - S X anti-stable (Re lambda > 0)
+// The paper's spelling of the negative root (end of Section 5),
+// K_ss^- = -K_n^+ with K_n^+ the stabilising solution for -A, is
+// solve_negative_root_paper(); it computes the same matrix by another route
+// (tests check the two agree).
+//
+// Default method (Laub): ordered real Schur form of the Hamiltonian
+// H = [[A, -S], [-Q, -A^T]] (LAPACK dgees with an eigenvalue selector, optional
+// dgebal balancing), X = U21 U11^-1, symmetrised. Second method:
+// Newton–Kleinman from a given X0, falling back to the Schur method when it
+// does not converge to the requested root (report.fell_back).
+//
+// The solver owns its workspace; after the first call at a given n a solve
+// does not allocate (failure messages excepted).
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/lyapunov.hpp"
+
+namespace qsddre::riccati {
+
+enum class Balancing { Off, On };
+
+struct CareOptions {
+  RootSign root = RootSign::Stabilizing;
+  /// On by default: dgebal scaling of H (the orientation Hamiltonian, with
+  /// ||S|| ~ 4e4 against ||Q|| ~ 2, loses ~6 digits without it).
+  Balancing balancing = Balancing::On;
+  /// A Hamiltonian eigenvalue with |Re lambda| <= tol * ||H||_F counts as on
+  /// the imaginary axis. Default 100 eps: indistinguishable from the axis at
+  /// working precision (a backward-stable Schur form perturbs a simple
+  /// eigenvalue by ~eps ||H||). Larger values reject solvable CAREX cases
+  /// (carex 13: ||H|| ~ 1e12; carex 14: |Re lambda| ~ 5e-13 yet well solvable);
+  /// defective axis eigenvalues (perturbed by ~sqrt(eps)) are caught by the
+  /// residual check instead.
+  double imaginary_axis_tolerance = 100.0 * std::numeric_limits<double>::epsilon();
+  /// Own accuracy check: a relative residual above this is InaccurateResult.
+  double max_relative_residual = 1e-8;
+  /// U11 with reciprocal condition number below this is treated as singular.
+  double min_rcond_u11 = 1e3 * std::numeric_limits<double>::epsilon();
+  int max_newton_iterations = 30;
+  /// Newton stops when ||X_{k+1} - X_k||_F <= tol ||X_{k+1}||_F (quadratic
+  /// convergence: the iterate after such a step is accurate to rounding).
+  double newton_step_tolerance = 1e-12;
+};
+
+struct CareReport {
+  RiccatiStatus status = RiccatiStatus::Success;
+  std::string message;  ///< empty on success; names the quantity and its value otherwise
+  double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< ||res||_F / ||X||_F
+  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< dgecon, 1-norm (Schur only)
+  /// Spectral abscissa of the matrix that must be stable: A - S X for the
+  /// stabilising root, -(A - S X) for the anti-stabilising one (< 0 = as requested).
+  double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
+  int iterations = 0;      ///< Newton iterations (0 for Schur)
+  bool fell_back = false;  ///< Newton did not converge; result is from the Schur method
+  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+};
+
+class CareSolver {
+ public:
+  using Matrix = Eigen::MatrixXd;
+  explicit CareSolver(Eigen::Index n = 0) { resize(n); }
+  void resize(Eigen::Index n);
+
+  /// Ordered Schur method. X is written only on success.
+  CareReport solve_schur(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                         const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X);
+
+  /// Newton–Kleinman from X0 (whose closed loop must already have the
+  /// requested sign); falls back to solve_schur when it does not converge.
+  CareReport solve_newton(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                          const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X0,
+                          const CareOptions& options, Eigen::Ref<Matrix> X);
+
+  /// Paper spelling (Section 5): K_ss^- = -K_n^+, K_n^+ the stabilising
+  /// solution of -K A - A^T K - K S K + Q = 0. Schur method, options.root ignored.
+  CareReport solve_negative_root_paper(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                       const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
+                                       Eigen::Ref<Matrix> X);
+
+  /// After a successful solve_schur without balancing: the closed loop
+  /// A - S X = U11 T11 U11^-1 with T11 quasi-upper-triangular (H U1 = U1 T11).
+  [[nodiscard]] auto schur_t11() const { return T_.topLeftCorner(n_, n_); }
+  [[nodiscard]] auto schur_u11() const { return U_.topLeftCorner(n_, n_); }
+
+  /// ||A^T X + X A - X S X + Q||_F / ||X||_F (denominator floored at ||Q||_F, then DBL_MIN).
+  double relative_residual(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                           const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X);
+
+ private:
+  CareReport finish(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                    const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X,
+                    CareReport report);
+
+  Eigen::Index n_ = -1;
+  Matrix H_, T_, U_, U11_, Xt_, residual_, work_nn_, closed_loop_, lyap_rhs_, X_iter_, X_next_, A_negated_;
+  Eigen::VectorXd wr_, wi_, work_, balance_scale_, gecon_work_;
+  Eigen::VectorXi bwork_, ipiv_, iwork_;
+  LyapunovSolver lyapunov_;
+};
+
+}  // namespace qsddre::riccati

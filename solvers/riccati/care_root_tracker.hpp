@@ -1,0 +1,51 @@
+#pragma once
+// The steady-state root K_ss of a frozen problem, kept across calls: the
+// piece the closed-form and steady-state solvers share.
+//
+// Cold: ordered Schur method. Warm (WarmStart::On and a previous root of the
+// same size): Newton–Kleinman from the previous root, which falls back to the
+// Schur method when it does not converge to the requested root. Newton's own
+// safeguards (closed-loop sign at every iterate, iteration limit, residual)
+// decide whether the previous root was close enough, so no separate distance
+// test on the matrices is made. An identical problem (A, B, Q, R bitwise equal
+// to the last successful one) reuses the root without solving.
+
+#include <Eigen/Core>
+
+#include "solvers/riccati/care.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+class CareRootTracker {
+ public:
+  using MatN = Eigen::Matrix<double, N, N>;
+  using Problem = RiccatiProblem<N, M>;
+
+  CareRootTracker(RootSign root, WarmStart warm_start, double imaginary_axis_tolerance);
+
+  /// True if A, B, Q, R equal those of the last successful solve().
+  [[nodiscard]] bool same_as_last(const Problem& problem) const;
+  /// Computes K_ss for the problem (S = B R^-1 B^T given). On success the
+  /// root is root(); on failure the previous state is forgotten.
+  CareReport solve(const Problem& problem, const MatN& S);
+  [[nodiscard]] const MatN& root() const { return root_; }
+  [[nodiscard]] CareSolver& care() { return care_; }
+  void reset() { have_root_ = false; }
+
+ private:
+  CareOptions options_;
+  WarmStart warm_start_;
+  CareSolver care_;
+  bool have_root_ = false;
+  MatN root_, candidate_;
+  Eigen::Matrix<double, N, N> last_A_, last_Q_;
+  Eigen::Matrix<double, N, M> last_B_;
+  Eigen::Matrix<double, M, M> last_R_;
+};
+
+extern template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;
+extern template class CareRootTracker<6, 3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,190 @@
+// Closed-form finite-horizon solver, paper Section 5 (see closed_form_solver.hpp).
+#include "solvers/riccati/closed_form_solver.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "solvers/riccati/matrix_exponential.hpp"
+
+namespace qsddre::riccati {
+
+namespace {
+std::string fmt(double value) {
+  std::ostringstream os;
+  os.precision(6);
+  os << value;
+  return os.str();
+}
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+}  // namespace
+
+template <int N, int M>
+ClosedFormRiccatiSolver<N, M>::ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options)
+    : root_(root), options_(options), tracker_(root, options.warm_start, options.imaginary_axis_tolerance) {}
+
+template <int N, int M>
+std::string_view ClosedFormRiccatiSolver<N, M>::name() const {
+  return root_ == RootSign::AntiStabilizing ? "lyapunov-negative" : "lyapunov-positive";
+}
+
+template <int N, int M>
+void ClosedFormRiccatiSolver<N, M>::reset() {
+  tracker_.reset();
+  cache_valid_ = false;
+}
+
+template <int N, int M>
+bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
+  cache_valid_ = false;
+  const auto n = p.A.rows();
+  // S = B R^-1 B^T
+  r_factor_.compute(p.R);
+  b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
+  S_.noalias() = b_rinv_ * p.B.transpose();
+  // K_ss, the chosen root of the CARE (Eq. 16)
+  const CareReport care = tracker_.solve(p, S_);
+  RiccatiDiagnostics& d = care_diagnostics_;
+  d = RiccatiDiagnostics{};
+  d.care_relative_residual = care.relative_residual;
+  d.relative_residual = care.relative_residual;
+  d.rcond_u11 = care.rcond_u11;
+  d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
+  d.iterations = care.iterations;
+  d.warm_started = care.iterations > 0;
+  d.fell_back = care.fell_back;
+  if (!care.ok()) {
+    result.diagnostics = d;
+    result.status = care.status;
+    result.message = care.message;
+    return false;
+  }
+  K_ss_ = tracker_.root();
+  // Acl = A - S K_ss = V T V^T
+  closed_loop_ = p.A;
+  closed_loop_.noalias() -= S_ * K_ss_;
+  LyapunovReport lyap = lyapunov_.factorize(closed_loop_);
+  if (lyap.ok()) {
+    V_ = lyapunov_.schur_vectors();
+    T_ = lyapunov_.schur_form();
+    minus_T_ = -T_;
+    // Eq. (22) in Schur coordinates: T Et + Et T^T = V^T S V
+    work_.noalias() = S_ * V_;
+    work2_.noalias() = -V_.transpose() * work_;
+    E_schur_.resize(n, n);
+    lyap = lyapunov_.solve_schur_coordinates(work2_, E_schur_);
+  }
+  if (!lyap.ok()) {
+    result.diagnostics = d;
+    result.status = lyap.status;
+    result.message = "Lyapunov equation (22) for E: " + lyap.message;
+    return false;
+  }
+  work_ = 0.5 * (E_schur_ + E_schur_.transpose());
+  E_schur_ = work_;
+  e_norm_ = E_schur_.norm();
+  // Pf = (F - K_ss)^-1
+  work_ = p.F - K_ss_;
+  const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
+  terminal_is_root_ = work_.norm() <= zero_tolerance;
+  if (!terminal_is_root_) {
+    lu_.compute(work_);
+    const double rcond = lu_.rcond();
+    if (!(rcond >= 1e3 * kUnitRoundoff)) {
+      result.diagnostics = d;
+      result.status = RiccatiStatus::SingularTerminalDifference;
+      result.message = "F - K_ss is singular: rcond(F - K_ss) = " + fmt(rcond) + ", ||F - K_ss||_F = " +
+                       fmt(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
+      return false;
+    }
+    work2_ = lu_.inverse();  // Pf
+    // D = V^T (Pf - E) V in Schur coordinates, E already there
+    work_.noalias() = work2_ * V_;
+    D_schur_.noalias() = V_.transpose() * work_;
+    D_schur_ -= E_schur_;
+    work_ = 0.5 * (D_schur_ + D_schur_.transpose());
+    D_schur_ = work_;
+    d_norm_ = D_schur_.norm();
+  }
+  last_F_ = p.F;
+  cache_valid_ = true;
+  return true;
+}
+
+template <int N, int M>
+void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
+  result.diagnostics.care_relative_residual = care_diagnostics_.care_relative_residual;
+  result.diagnostics.relative_residual = care_diagnostics_.relative_residual;
+  result.diagnostics.rcond_u11 = care_diagnostics_.rcond_u11;
+  result.diagnostics.closed_loop_spectral_abscissa = care_diagnostics_.closed_loop_spectral_abscissa;
+  if (terminal_is_root_) {  // Pi = K - K_ss = 0 is a fixed point of Eq. (19)
+    result.K = last_F_;
+    result.diagnostics.error_estimate = 0.0;
+    return;
+  }
+  // Eq. (21) in Schur coordinates: Pt = Et + e^{-T tau} Dt e^{-T^T tau}
+  const ExponentialReport ex = matrix_exponential<N>(minus_T_, tau, exp_);
+  result.diagnostics.exponential_norm = ex.norm;
+  if (!ex.ok()) {
+    result.status = ex.status;
+    result.message = "exp(-Acl tau) in Eq. (21): " + ex.message;
+    return;
+  }
+  work_.noalias() = exp_ * D_schur_;
+  P_schur_ = E_schur_;
+  P_schur_.noalias() += work_ * exp_.transpose();
+  if (!P_schur_.allFinite()) {
+    result.status = RiccatiStatus::ExponentialOverflow;
+    result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + fmt(ex.norm) + " at tau = " + fmt(tau) + " s";
+    return;
+  }
+  // K = K_ss + V Pt^-1 V^T
+  lu_.compute(P_schur_);
+  work2_ = lu_.inverse();
+  const double pinv_norm = work2_.norm();
+  work_.noalias() = V_ * work2_;
+  result.K = K_ss_;
+  result.K.noalias() += work_ * V_.transpose();
+  work_ = 0.5 * (result.K + result.K.transpose());
+  result.K = work_;
+  // First-order rounding model of Eq. (21) evaluated as above: the product
+  // M D M^T (M = e^{-T tau}) carries a backward error n u ||D|| in D and a
+  // relative error n u in M, E one of n u ||E||; inverting P maps dP to
+  // Pi dP Pi. With Pi M computed: ||dK|| <~ n u (||Pi||^2 ||E||
+  // + ||Pi M||^2 ||D|| + 2 ||Pi|| ||M|| ||Pi M|| ||D||).
+  work_.noalias() = work2_ * exp_;  // Pt^-1 M
+  const double pinv_m_norm = work_.norm();
+  const double n = static_cast<double>(result.K.rows());
+  const double k_error = n * kUnitRoundoff *
+                         (pinv_norm * pinv_norm * e_norm_ + pinv_m_norm * pinv_m_norm * d_norm_ +
+                          2.0 * pinv_norm * ex.norm * pinv_m_norm * d_norm_);
+  result.diagnostics.error_estimate =
+      k_error / std::max({result.K.norm(), K_ss_.norm(), std::numeric_limits<double>::min()});
+  if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
+    result.status = RiccatiStatus::ExponentialOverflow;
+    result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + fmt(ex.norm) + " at tau = " +
+                     fmt(tau) + " s";
+  } else if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message = "closed-form rounding-error estimate ||dK||/||K|| = " + fmt(result.diagnostics.error_estimate) +
+                     " exceeds " + fmt(options_.max_error_estimate) + " at tau = " + fmt(tau) +
+                     " s (||exp(-Acl tau)||_F = " + fmt(ex.norm) + ", ||P^-1||_F = " + fmt(pinv_norm) + ")";
+  }
+}
+
+template <int N, int M>
+void ClosedFormRiccatiSolver<N, M>::do_solve(const Problem& p, double horizon_s, Result& result) {
+  const bool reuse = cache_valid_ && tracker_.same_as_last(p) && p.F == last_F_;
+  if (!reuse && !prepare(p, result)) return;
+  if (!reuse) {
+    result.diagnostics.iterations = care_diagnostics_.iterations;
+    result.diagnostics.warm_started = care_diagnostics_.warm_started;
+    result.diagnostics.fell_back = care_diagnostics_.fell_back;
+  }
+  evaluate(horizon_s, result);
+}
+
+template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+template class ClosedFormRiccatiSolver<6, 3>;
+
+}  // namespace qsddre::riccati

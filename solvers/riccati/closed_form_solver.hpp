@@ -1,0 +1,77 @@
+#pragma once
+// `lyapunov-negative` and `lyapunov-positive`: the closed form of paper
+// Section 5 (Eqs. 16-22) for a chosen root K_ss of the CARE (16):
+//
+//     S   = B R^-1 B^T
+//     Acl = A - S K_ss                                   (closed loop)
+//     E   : Acl E + E Acl^T = S                          (Eq. 22)
+//     Pf  = (F - K_ss)^-1                                (boundary condition of Eq. 20)
+//     P   = E + exp(-Acl tau) (Pf - E) exp(-Acl^T tau)   (Eq. 21, tau = tf - t)
+//     K   = K_ss + P^-1
+//
+// For a frozen problem this is exact (the paper's "approximation" is only the
+// neglected state dependence). Evaluated in the real Schur coordinates of Acl
+// (Acl = V T V^T, V orthogonal, from the Lyapunov solve): E, Pf - E and P are
+// kept as V^T(.)V, so the exponential is of the quasi-triangular -T tau and a
+// new horizon on the same problem costs one 6x6 exponential, two products and
+// one LU ("only tau changed" reuse of K_ss, E and the factorisation).
+//
+// Negative root (the paper's choice): Acl anti-stable, exp(-Acl tau) decays,
+// P -> E. Positive root: exp(-Acl tau) grows, P grows; the solver reports
+// ExponentialOverflow, or InaccurateResult once its rounding-error estimate
+//   err(K)/||K|| ~ n u (||E|| + ||e^{-T tau}||^2 ||Pf - E||) ||P^-1||^2 / ||K||
+// (first-order perturbation of the inverse) exceeds options.max_error_estimate.
+// diagnostics.relative_residual is the CARE residual of K_ss: with the
+// analytic dK/dtau of Eq. (21) the DRE residual reduces to exactly that.
+// F = K_ss (to the accuracy of K_ss) gives K = F for every horizon; another
+// singular F - K_ss is SingularTerminalDifference.
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "solvers/riccati/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/lyapunov.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
+ public:
+  using Base = FiniteHorizonRiccatiSolver<N, M>;
+  using typename Base::Problem;
+  using typename Base::Result;
+  using MatN = Eigen::Matrix<double, N, N>;
+
+  ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options);
+  [[nodiscard]] std::string_view name() const override;
+  void reset() override;
+
+ protected:
+  void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+
+ private:
+  bool prepare(const Problem& problem, Result& result);
+  void evaluate(double horizon_s, Result& result);
+
+  RootSign root_;
+  RiccatiSolverOptions options_;
+  CareRootTracker<N, M> tracker_;
+  LyapunovSolver lyapunov_;
+  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
+  Eigen::PartialPivLU<MatN> lu_;
+  bool cache_valid_ = false;
+  bool terminal_is_root_ = false;
+  MatN last_F_;
+  // Cached per frozen problem
+  MatN S_, K_ss_, closed_loop_, V_, T_, minus_T_, E_schur_, D_schur_, work_, work2_, exp_, P_schur_;
+  Eigen::Matrix<double, N, M> b_rinv_;
+  double e_norm_ = 0.0, d_norm_ = 0.0;
+  RiccatiDiagnostics care_diagnostics_;
+};
+
+extern template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+extern template class ClosedFormRiccatiSolver<6, 3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,44 @@
+// Infinite-horizon baseline (see steady_state_solver.hpp).
+#include "solvers/riccati/steady_state_solver.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+SteadyStateRiccatiSolver<N, M>::SteadyStateRiccatiSolver(const RiccatiSolverOptions& options)
+    : tracker_(RootSign::Stabilizing, options.warm_start, options.imaginary_axis_tolerance) {}
+
+template <int N, int M>
+void SteadyStateRiccatiSolver<N, M>::do_solve(const Problem& p, double /*horizon_s*/, Result& result) {
+  if (tracker_.same_as_last(p)) {  // only the horizon changed: the root does not depend on it
+    result.K = tracker_.root();
+    result.diagnostics.relative_residual = last_diagnostics_.relative_residual;
+    result.diagnostics.care_relative_residual = last_diagnostics_.care_relative_residual;
+    result.diagnostics.rcond_u11 = last_diagnostics_.rcond_u11;
+    result.diagnostics.closed_loop_spectral_abscissa = last_diagnostics_.closed_loop_spectral_abscissa;
+    return;
+  }
+  r_factor_.compute(p.R);
+  b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
+  S_.noalias() = b_rinv_ * p.B.transpose();
+  const CareReport care = tracker_.solve(p, S_);
+  RiccatiDiagnostics& d = result.diagnostics;
+  d.relative_residual = care.relative_residual;
+  d.care_relative_residual = care.relative_residual;
+  d.rcond_u11 = care.rcond_u11;
+  d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
+  d.iterations = care.iterations;
+  d.warm_started = care.iterations > 0;
+  d.fell_back = care.fell_back;
+  if (!care.ok()) {
+    result.status = care.status;
+    result.message = care.message;
+    return;
+  }
+  result.K = tracker_.root();
+  last_diagnostics_ = d;
+}
+
+template class SteadyStateRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+template class SteadyStateRiccatiSolver<6, 3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,41 @@
+#pragma once
+// `steady-state`: the infinite-horizon SDRE baseline, K = K_ss^+ (stabilising
+// root of the CARE, Eq. 16) for every horizon. It ignores F and the horizon by
+// design (so K(tau = 0) != F in general). diagnostics.relative_residual is the
+// CARE residual of the returned K. Warm start and the identical-problem reuse
+// come from CareRootTracker.
+
+#include <Eigen/Cholesky>
+
+#include "solvers/riccati/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+class SteadyStateRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
+ public:
+  using Base = FiniteHorizonRiccatiSolver<N, M>;
+  using typename Base::Problem;
+  using typename Base::Result;
+  using MatN = Eigen::Matrix<double, N, N>;
+
+  explicit SteadyStateRiccatiSolver(const RiccatiSolverOptions& options);
+  [[nodiscard]] std::string_view name() const override { return "steady-state"; }
+  void reset() override { tracker_.reset(); }
+
+ protected:
+  void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+
+ private:
+  CareRootTracker<N, M> tracker_;
+  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
+  Eigen::Matrix<double, N, M> b_rinv_;
+  MatN S_;
+  RiccatiDiagnostics last_diagnostics_;
+};
+
+extern template class SteadyStateRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
+extern template class SteadyStateRiccatiSolver<6, 3>;
+
+}  // namespace qsddre::riccati
