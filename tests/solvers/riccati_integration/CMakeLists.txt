@@ -1,3 +1,4 @@
 qsddre_add_test(test_riccati_integration
   SOURCES test_scalar_analytic.cpp test_quadrotor_agreement.cpp
   LIBS qsddre::solvers)
+qsddre_add_test(test_riccati_fixed_size_allocations SOURCES test_fixed_size_allocations.cpp LIBS qsddre::solvers)

@@ -1,0 +1,47 @@
+// The fixed-size (6 x 3) path allocates nothing per call after construction
+// (STYLE.md practice 7): global operator new is counted in this binary.
+// backward-cvode included: CVodeReInit + CVode on the reused memory do not
+// allocate either.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "tests/common/quadrotor_problems.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+long allocations_of_one_solve(qsddre::riccati::SubsystemRiccatiSolver& solver,
+                              const qsddre::riccati::SubsystemProblem& problem, double horizon_s) {
+  const auto warm_up = solver.solve(problem, horizon_s);  // first call may size workspaces
+  EXPECT_TRUE(warm_up.ok()) << warm_up.message;
+  const long before = g_allocations.load();
+  const auto result = solver.solve(problem, horizon_s);
+  const long count = g_allocations.load() - before;
+  EXPECT_TRUE(result.ok()) << result.message;
+  return count;
+}
+
+TEST(FixedSizeAllocations, RiccatiSolversDoNotAllocatePerCall) {
+  const auto orientation = qsddre::testing::orientation_along_trajectory(0.37);
+  for (const char* name : {"backward-cvode", "backward-rk4", "state-transition", "state-transition-stepped"}) {
+    auto solver = qsddre::riccati::riccati_solver_registry<6, 3>().create(name);
+    EXPECT_EQ(allocations_of_one_solve(*solver, orientation, 0.5), 0) << name;
+  }
+}
+
+}  // namespace
