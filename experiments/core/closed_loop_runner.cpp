@@ -39,34 +39,35 @@ struct Verdict {
   [[nodiscard]] bool stop() const { return status != RunStatus::Completed; }
 };
 
-// Step 1 of the loop: finite, representable, inside the envelope. Allocates
-// only when it reports.
+Verdict stop(RunStatus status, const std::string& what, double t_s) {
+  return Verdict{status, what + " at t = " + std::to_string(t_s) + " s"};
+}
+
+std::string exceeds(const char* quantity, double value, const char* unit, double bound) {
+  std::ostringstream os;
+  os << quantity << " " << value << " " << unit << " > " << bound << " " << unit;
+  return os.str();
+}
+
+// Step 1 of the loop: finite, representable, inside the envelope. Builds a
+// message (and allocates) only when it reports.
 Verdict check_state(const quadrotor::QuadrotorPlant& plant, const FlightEnvelope& envelope,
                     const Eigen::VectorXd& x, double t_s) {
-  Verdict verdict;
-  std::ostringstream os;
-  if (!x.allFinite()) {
-    verdict.status = RunStatus::NonFiniteState;
-    os << "state has a non-finite entry";
-  } else if (auto error = plant.representation_error(x)) {
-    verdict.status = RunStatus::EulerSingularity;
-    os << *error;
-  } else if (const Eigen::Vector3d position = plant.position_m(x); position(2) < envelope.ground_z_m) {
-    verdict.status = RunStatus::GroundCrash;
+  if (!x.allFinite()) return stop(RunStatus::NonFiniteState, "state has a non-finite entry", t_s);
+  if (auto error = plant.representation_error(x)) return stop(RunStatus::EulerSingularity, *error, t_s);
+  const Eigen::Vector3d position = plant.position_m(x);
+  if (position(2) < envelope.ground_z_m) {
+    std::ostringstream os;
     os << "z = " << position(2) << " m below the ground plane z = " << envelope.ground_z_m << " m";
-  } else if (position.norm() > envelope.max_position_radius_m) {
-    verdict.status = RunStatus::EnvelopeExit;
-    os << "position radius " << position.norm() << " m > " << envelope.max_position_radius_m << " m";
-  } else if (const double speed = plant.velocity_m_per_s(x).norm(); speed > envelope.max_speed_m_per_s) {
-    verdict.status = RunStatus::EnvelopeExit;
-    os << "speed " << speed << " m/s > " << envelope.max_speed_m_per_s << " m/s";
-  } else if (const double rate = plant.body_rate_rad_per_s(x).cwiseAbs().maxCoeff();
-             rate > envelope.max_body_rate_rad_per_s) {
-    verdict.status = RunStatus::EnvelopeExit;
-    os << "body rate " << rate << " rad/s > " << envelope.max_body_rate_rad_per_s << " rad/s";
+    return stop(RunStatus::GroundCrash, os.str(), t_s);
   }
-  if (verdict.stop()) verdict.message = os.str() + " at t = " + std::to_string(t_s) + " s";
-  return verdict;
+  if (const double radius = position.norm(); radius > envelope.max_position_radius_m)
+    return stop(RunStatus::EnvelopeExit, exceeds("position radius", radius, "m", envelope.max_position_radius_m), t_s);
+  if (const double speed = plant.velocity_m_per_s(x).norm(); speed > envelope.max_speed_m_per_s)
+    return stop(RunStatus::EnvelopeExit, exceeds("speed", speed, "m/s", envelope.max_speed_m_per_s), t_s);
+  if (const double rate = plant.body_rate_rad_per_s(x).cwiseAbs().maxCoeff(); rate > envelope.max_body_rate_rad_per_s)
+    return stop(RunStatus::EnvelopeExit, exceeds("body rate", rate, "rad/s", envelope.max_body_rate_rad_per_s), t_s);
+  return {};
 }
 
 TimeSeries make_series(const quadrotor::QuadrotorPlant& plant, const control::Controller& controller) {

@@ -15,6 +15,7 @@
 //      log-interval steps and at the final time;
 //   5. integrate to t + dt with the command held; renormalise q per policy.
 // The loop allocates nothing beyond the time series, reserved up front.
+// final_time_s is rounded to a whole number of control intervals.
 
 #include <Eigen/Core>
 #include <limits>

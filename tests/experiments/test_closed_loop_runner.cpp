@@ -237,6 +237,9 @@ TEST_F(RunnerTest, EulerPlantReportsSingularityWhereTheQuaternionPlantFliesOn) {
 // equilibrium of translation and rates: only q moves). For q' = 1/2 Omega q
 // RK4 multiplies |q| per step by |P(i theta)| = sqrt(1 - theta^6/72 + theta^8/576),
 // theta = h |w| / 2 -- the reference for the no-renormalisation drift.
+// Measured (w = 10 rad/s, 1000 s): rk4 at 100 Hz (one step per interval)
+// 1.085e-5 without renormalisation (predicted 1.085e-5), 2.2e-16 with;
+// cvode (BDF, rtol 1e-8, atol 1e-10) at 10 Hz 1.7e-4 without, 2.2e-16 with.
 struct DriftCase {
   std::string integrator;
   double control_rate_hz;
