@@ -42,7 +42,7 @@ void one_interval(benchmark::State& state, const char* integrator_name) {
     const auto result = integrator->integrate(system, t, t + 1e-3, x);
     if (!result.ok()) state.SkipWithError(result.message.c_str());
     rhs_evaluations += result.stats.rhs_evaluations;
-    t += 1e-3;
+    t = t < 10.0 ? t + 1e-3 : 0.0;  // keep t small: intervals stay 1 ms to ~1e-13
     benchmark::DoNotOptimize(x.data());
   }
   state.counters["rhs_evals"] = benchmark::Counter(static_cast<double>(rhs_evaluations), benchmark::Counter::kAvgIterations);

@@ -128,13 +128,16 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     }
     X_inverse_ = lu_.inverse();
     K_next_.noalias() = Y_ * X_inverse_;
-    max_asymmetry = std::max(max_asymmetry, (K_next_ - K_next_.transpose()).norm() /
-                                                std::max(K_next_.norm(), std::numeric_limits<double>::min()));
+    const double asymmetry =
+        (K_next_ - K_next_.transpose()).norm() / std::max(K_next_.norm(), std::numeric_limits<double>::min());
+    max_asymmetry = std::max(max_asymmetry, asymmetry);
     // First-order perturbation of Y X^-1 by the exponential's rounding.
     estimate += relative_rounding * (1.0 + result.K.norm()) * (1.0 + K_next_.norm()) * X_inverse_.norm();
     const double change = (K_next_ - result.K).norm();
     result.K = 0.5 * (K_next_ + K_next_.transpose());
-    if (change <= kFixedPointTolerance * result.K.norm()) break;  // fixed point: later steps reproduce K
+    // Fixed point: the change is within this step's own rounding (a few ulps,
+    // or twice the rounding the asymmetry shows); later steps reproduce K.
+    if (change <= std::max(kFixedPointTolerance, 2.0 * asymmetry) * result.K.norm()) break;
   }
   estimate = estimate / std::max(result.K.norm(), std::numeric_limits<double>::min());
   // Two signals; either may vouch. The first-order bound is rigorous to first

@@ -31,8 +31,9 @@
 // dt = horizon / ceil(horizon / dt_max), dt_max = options.subinterval_s if
 // > 0, else 1 / alpha (every mode grows by at most e per sub-interval; alpha
 // from the eigenvalues of Hf). The per-step estimates add up. Once K stops
-// changing (relative change <= 8 u) the remaining sub-intervals would
-// reproduce it, so they are skipped.
+// changing (relative change <= max(8 u, 2 x the step's asymmetry), i.e.
+// within that step's rounding) the remaining sub-intervals would reproduce
+// it, so they are skipped.
 //
 // For the fixed 6 x 3 size every workspace (12 x 12 Hamiltonian and its
 // exponential, eigen-solver, LU) is fixed-size: a call does not allocate.
