@@ -88,6 +88,6 @@ void make_quick(qe::Scenario& s) {
 
 int main(int argc, char** argv) {
   const qe::ExperimentSpec spec{"cobra", "Paper Section 7.2: Pugachev's Cobra, SDDRE on quaternions vs PD/SMC on Euler angles",
-                                make_quick};
+                                make_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

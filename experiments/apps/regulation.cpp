@@ -74,6 +74,6 @@ void make_quick(qe::Scenario& s) {
 
 int main(int argc, char** argv) {
   const qe::ExperimentSpec spec{"regulation", "Paper Section 7.1 / Table I: PD, SMC, SDDRE, SDRE regulation to (-2, 3, 1.5) m",
-                                make_quick};
+                                make_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }
