@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(solvers)
 add_subdirectory(models)
 add_subdirectory(experiments)
+add_subdirectory(study)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.

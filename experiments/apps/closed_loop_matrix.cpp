@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   options.integrators = qsddre::ode::integrator_registry().names();
   CLI::App app("SDDRE closed loop with every Riccati solver x every integrator", "closed_loop_matrix");
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
-  app.add_flag("--quick", quick, "2 s flights at 100 Hz control (every solver and integrator still flies), for CI");
+  app.add_flag("--quick", quick, "0.5 s flights (every solver and integrator still flies), for CI");
   app.add_option("--gain-samples", options.gain_samples, "states sampled along each trajectory for the gain check")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.footer("Solvers: " + solvers.joined_names() + "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
@@ -27,12 +27,19 @@ int main(int argc, char** argv) {
     std::vector<qe::MatrixRow> rows;
     for (const char* name : {"regulation", "cobra"}) {
       qe::Scenario scenario = qe::load_scenario(qe::builtin_scenario_directory() / (std::string(name) + ".json"));
+      // 100 Hz control (the paper flies 1 kHz): the backward-integration
+      // solvers cost 1e4 RK4 steps or a CVODE run per control step, and at
+      // 1 kHz the matrix would take most of an hour. Every solver flies the
+      // same loop, so the comparison is fair; the paper's setup is flown by
+      // the regulation and cobra experiments.
+      scenario.control_rate_hz = 100.0;
+      scenario.log_rate_hz = 20.0;
+      // backward-rk4 at 1 ms steps (its default is 0.1 ms): its own
+      // step-doubling estimate still vouches for every K it returns.
+      scenario.controller.solver_options.max_step_s = 1e-3;
       if (quick) {
-        // Shorter and coarser, but the horizon still runs to the scenario's tf.
-        scenario.control_rate_hz = 100.0;
-        scenario.log_rate_hz = 20.0;
-        scenario.final_time_s = 2.0;
-        scenario.controller.final_time_s = 2.0;
+        scenario.final_time_s = 0.5;
+        scenario.controller.final_time_s = 0.5;
         options.gain_samples = std::min(options.gain_samples, 5);
       }
       std::cerr << "closed_loop_matrix: " << name << ": " << options.solvers.size() << " solvers x "

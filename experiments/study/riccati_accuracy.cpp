@@ -31,9 +31,16 @@ bool is_positive_definite(const Eigen::MatrixXd& K) {
 
 }  // namespace
 
+riccati::RiccatiSolverOptions study_solver_options() {
+  riccati::RiccatiSolverOptions options;
+  options.max_integration_steps = 200'000;
+  return options;
+}
+
 std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& problems,
                                             const std::vector<std::string>& solvers,
-                                            const std::vector<double>& horizons_s) {
+                                            const std::vector<double>& horizons_s,
+                                            const riccati::RiccatiSolverOptions& options) {
   auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
   std::vector<AccuracyRow> rows;
   for (const auto& problem : problems) {
@@ -44,7 +51,7 @@ std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& pro
       reference.push_back(ref.ok ? ref.K : Eigen::MatrixXd());
     }
     for (const auto& name : solvers) {
-      auto solver = registry.create(name);  // one object per problem: warm starts act along the horizon grid
+      auto solver = registry.create(name, options);  // one object per problem: warm starts act along the horizon grid
       for (size_t h = 0; h < horizons_s.size(); ++h) {
         const auto start = std::chrono::steady_clock::now();
         const auto result = solver->solve(problem.problem, horizons_s[h]);

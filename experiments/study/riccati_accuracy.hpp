@@ -47,10 +47,18 @@ inline constexpr const char* kInfiniteHorizonBaseline = "steady-state";
 /// Log grid from 1e-3 s to 1e4 s with `per_decade` points per decade.
 [[nodiscard]] std::vector<double> log_horizon_grid(int per_decade, double first_s = 1e-3, double last_s = 1e4);
 
+/// Solver options of the study: the defaults, except that every backward-*
+/// solve is capped at 2e5 integrator steps (20 s of horizon at the default
+/// RK4 step), so that long horizons report too much work instead of running
+/// 1e8 steps.
+[[nodiscard]] riccati::RiccatiSolverOptions study_solver_options();
+
 /// Runs every solver in `solvers` (registered names) on every problem and horizon.
 [[nodiscard]] std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& problems,
                                                           const std::vector<std::string>& solvers,
-                                                          const std::vector<double>& horizons_s);
+                                                          const std::vector<double>& horizons_s,
+                                                          const riccati::RiccatiSolverOptions& options =
+                                                              study_solver_options());
 
 [[nodiscard]] std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& rows);
 

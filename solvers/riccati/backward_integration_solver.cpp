@@ -11,9 +11,9 @@ namespace {
 
 ode::IntegratorOptions integrator_options(BackwardIntegrator kind, const RiccatiSolverOptions& o, bool comparison) {
   ode::IntegratorOptions io;
+  io.max_steps = o.max_integration_steps;  // beyond it TooMuchWork (IntegratorFailure)
   if (kind == BackwardIntegrator::Rk4) {
     io.max_step_s = comparison ? 2.0 * o.max_step_s : o.max_step_s;
-    io.max_steps = 10'000'000;  // 1000 s at 1e-4 s; beyond that TooMuchWork (IntegratorFailure)
   } else {
     io.max_step_s = 0.0;  // CVODE chooses its steps
     io.cvode_method = ode::CvodeMethod::Bdf;

@@ -104,6 +104,9 @@ struct RiccatiSolverOptions {
   /// backward-rk4: maximum step in tau. 1e-4 s: at 1e-3 s RK4 is ~1e-7
   /// accurate on the orientation subsystem (rates ~17 /s) and says so.
   double max_step_s = 1e-4;
+  /// backward-*: work limit per solve (integrator steps); past it the solver
+  /// reports IntegratorFailure (too much work) instead of running on.
+  long max_integration_steps = 10'000'000;
   /// backward-cvode rtol/atol. CVODE's global error is ~10-30x rtol; 1e-11
   /// keeps its own error estimate below max_error_estimate on the quadrotor.
   double relative_tolerance = 1e-11;

@@ -1,0 +1,10 @@
+qsddre_add_test(test_riccati_accuracy_claims SOURCES test_riccati_accuracy_claims.cpp LIBS qsddre::experiments)
+if(QSDDRE_BUILD_EXPERIMENTS)
+  qsddre_add_test(test_study_outputs SOURCES test_study_outputs.cpp LIBS qsddre::experiments)
+  target_compile_definitions(test_study_outputs PRIVATE
+    QSDDRE_RICCATI_ACCURACY="$<TARGET_FILE:riccati_accuracy>"
+    QSDDRE_INTEGRATOR_STUDY="$<TARGET_FILE:integrator_study>"
+    QSDDRE_CLOSED_LOOP_MATRIX="$<TARGET_FILE:closed_loop_matrix>"
+    QSDDRE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(test_study_outputs riccati_accuracy integrator_study closed_loop_matrix)
+endif()

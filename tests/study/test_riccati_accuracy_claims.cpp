@@ -1,0 +1,66 @@
+// The solver study's claims that are robust enough to hold in CI (issue 6),
+// checked on a reduced grid against the long double reference.
+#include <gtest/gtest.h>
+
+#include "experiments/study/quadrotor_problems.hpp"
+#include "experiments/study/riccati_accuracy.hpp"
+
+namespace qe = qsddre::experiments;
+
+namespace {
+
+const std::vector<double>& horizons() {
+  static const std::vector<double> h{1e-3, 1e-1, 10.0, 1e3, 1e4};
+  return h;
+}
+
+const std::vector<qe::AccuracyRow>& study_rows() {
+  static const std::vector<qe::AccuracyRow> rows = [] {
+    std::vector<qe::StudyProblem> problems{qe::scalar_problem()};
+    for (auto& p : qe::quadrotor_subsystem_problems({}, qe::envelope_states(), qe::regulation_translation_weights(),
+                                                    qe::regulation_orientation_weights(), "regulation_"))
+      problems.push_back(std::move(p));
+    return qe::run_accuracy_study(problems, qsddre::riccati::riccati_solver_registry<-1, -1>().names(), horizons());
+  }();
+  return rows;
+}
+
+}  // namespace
+
+TEST(RiccatiAccuracyClaims, LyapunovNegativeAccurateToTenThousandSecondsOnQuadrotorSubsystems) {
+  int checked = 0;
+  for (const auto& r : study_rows()) {
+    if (r.solver != "lyapunov-negative") continue;
+    ++checked;
+    EXPECT_EQ(r.status, "success") << r.problem << " at " << r.horizon_s << " s";
+    // 1e-8: the study's definition of "accurate" (issue 6).
+    EXPECT_LE(r.relative_error, qe::kAccurateRelativeError) << r.problem << " at " << r.horizon_s << " s";
+    EXPECT_TRUE(r.symmetric && r.positive_definite) << r.problem << " at " << r.horizon_s << " s";
+  }
+  EXPECT_EQ(checked, 9 * static_cast<int>(horizons().size()));
+}
+
+TEST(RiccatiAccuracyClaims, NoSolverReturnsAWrongNumberWithASuccessStatus) {
+  for (const auto& s : qe::summarise_accuracy(study_rows()))
+    EXPECT_EQ(s.silent_failures, 0) << s.solver << " on " << s.problem;
+}
+
+TEST(RiccatiAccuracyClaims, PositiveRootAndOneShotDavisonMakiReportTheirBreakdown) {
+  // At 1e4 s exp(-Acl tau) (positive root) and exp(-H tau) (one shot) are far
+  // beyond double range: the solvers must say so rather than return K.
+  for (const auto& r : study_rows()) {
+    if ((r.solver == "lyapunov-positive" || r.solver == "state-transition") && r.horizon_s == 1e4 &&
+        r.problem != "scalar") {
+      EXPECT_NE(r.status, "success") << r.solver << " on " << r.problem;
+    }
+  }
+}
+
+TEST(RiccatiAccuracyClaims, BackwardIntegrationAgreesWithReferenceToItsTolerance) {
+  for (const auto& r : study_rows()) {
+    if (r.solver.rfind("backward-", 0) != 0 || r.status != "success") continue;
+    // Default rtol 1e-10 (cvode) / step 1e-3 s (rk4): a global error within
+    // 1e-6 (10^4 x rtol, the accumulation over a stiff decay) is their promise.
+    EXPECT_LE(r.relative_error, 1e-6) << r.solver << " on " << r.problem << " at " << r.horizon_s << " s";
+  }
+}

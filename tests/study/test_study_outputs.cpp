@@ -1,0 +1,97 @@
+// The study binaries' quick runs (the CI variant): their CSVs parse, carry the
+// documented columns, and contain every registered solver and integrator.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "solvers/ode/integrator.hpp"
+#include "solvers/riccati/finite_horizon_solver.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  [[nodiscard]] std::set<std::string> column(const std::string& name) const {
+    std::set<std::string> out;
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) return out;
+    const auto c = static_cast<std::size_t>(it - header.begin());
+    for (const auto& r : rows) out.insert(r.at(c));
+    return out;
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+Csv read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  Csv csv;
+  std::string line;
+  if (std::getline(in, line)) csv.header = split(line);
+  while (std::getline(in, line)) {
+    csv.rows.push_back(split(line));
+    EXPECT_EQ(csv.rows.back().size(), csv.header.size()) << path << ": ragged row " << line;
+  }
+  return csv;
+}
+
+fs::path run_quick(const std::string& binary, const std::string& name) {
+  const fs::path out = fs::path(QSDDRE_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(out);
+  const std::string command = binary + " --quick --out " + out.string() + " > " + out.string() + ".log 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return out;
+}
+
+void expect_columns(const Csv& csv, const std::vector<std::string>& columns) {
+  for (const auto& c : columns)
+    EXPECT_NE(std::find(csv.header.begin(), csv.header.end(), c), csv.header.end()) << "missing column " << c;
+}
+
+std::set<std::string> as_set(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
+
+}  // namespace
+
+TEST(StudyOutputs, RiccatiAccuracyCoversEverySolver) {
+  const fs::path out = run_quick(QSDDRE_RICCATI_ACCURACY " --no-plots", "riccati_accuracy");
+  const Csv table = read_csv(out / "table.csv");
+  expect_columns(table, {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite"});
+  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<-1, -1>().names()));
+  expect_columns(read_csv(out / "summary.csv"), {"solver", "problem", "max_accurate_horizon_s", "first_failure"});
+  EXPECT_TRUE(fs::exists(out / "provenance.json"));
+}
+
+TEST(StudyOutputs, IntegratorStudyCoversEveryIntegrator) {
+  const fs::path out = run_quick(QSDDRE_INTEGRATOR_STUDY " --no-plots", "integrator_study");
+  const Csv plant = read_csv(out / "plant.csv");
+  expect_columns(plant, {"flight", "integrator", "final_state_error", "observed_order", "rhs_evaluations_per_s",
+                         "wall_time_per_simulated_s", "max_quaternion_norm_drift", "renormalisation"});
+  EXPECT_EQ(plant.column("integrator"), as_set(qsddre::ode::integrator_registry().names()));
+  EXPECT_EQ(plant.column("renormalisation"), (std::set<std::string>{"every-control-step", "none"}));
+  const Csv riccati = read_csv(out / "riccati.csv");
+  EXPECT_EQ(riccati.column("solver"), (std::set<std::string>{"backward-cvode", "backward-rk4"}));
+}
+
+TEST(StudyOutputs, ClosedLoopMatrixCoversEverySolverAndIntegrator) {
+  const fs::path out = run_quick(QSDDRE_CLOSED_LOOP_MATRIX, "closed_loop_matrix");
+  const Csv table = read_csv(out / "table.csv");
+  expect_columns(table, {"scenario", "solver", "integrator", "position_error_mm", "energy",
+                         "max_orientation_gain_difference", "solver_failures", "solver_fallbacks",
+                         "wall_time_per_simulated_s"});
+  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<6, 3>().names()));
+  EXPECT_EQ(table.column("integrator"), as_set(qsddre::ode::integrator_registry().names()));
+  EXPECT_EQ(table.column("scenario"), (std::set<std::string>{"cobra", "regulation"}));
+}
