@@ -11,7 +11,6 @@ endfunction()
 
 qsddre_add_bench(bench_core SOURCES bench_core.cpp LIBS qsddre::experiments)
 qsddre_add_bench(bench_plant SOURCES bench_plant.cpp LIBS qsddre::experiments)
-qsddre_add_bench(bench_controllers SOURCES bench_controllers.cpp LIBS qsddre::experiments)
 
 # Riccati building blocks and registered solvers, with SLICOT (SB02MD, SB03MD)
 # on the same inputs for the ratio (bench/README.md).
@@ -19,3 +18,5 @@ find_library(QSDDRE_BENCH_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
 qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp
   LIBS qsddre::solvers ${QSDDRE_BENCH_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
+qsddre_add_bench(bench_integrators SOURCES bench_integrators.cpp LIBS qsddre::solvers)
+qsddre_add_bench(bench_controllers SOURCES bench_controllers.cpp LIBS qsddre::experiments)
