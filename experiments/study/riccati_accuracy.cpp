@@ -52,7 +52,15 @@ std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& pro
     }
     for (const auto& name : solvers) {
       auto solver = registry.create(name, options);  // one object per problem: warm starts act along the horizon grid
+      // Integrating the dense DRE costs O(n^3) per RHS over n(n+1)/2 unknowns
+      // (and CVODE's finite-difference Jacobian O(n^2) RHS): beyond n = 12 the
+      // backward-* solvers would take hours on the grid, so they are skipped.
+      const bool skipped = name.rfind("backward-", 0) == 0 && problem.problem.A.rows() > kMaxBackwardIntegrationSize;
       for (size_t h = 0; h < horizons_s.size(); ++h) {
+        if (skipped) {
+          rows.push_back({name, problem.name, horizons_s[h], std::nan(""), "skipped", false, false, 0.0});
+          continue;
+        }
         const auto start = std::chrono::steady_clock::now();
         const auto result = solver->solve(problem.problem, horizons_s[h]);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

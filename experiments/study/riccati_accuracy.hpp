@@ -12,6 +12,10 @@
 
 namespace qsddre::experiments {
 
+/// Largest problem size on which the backward-* solvers are run (status
+/// "skipped" beyond it).
+inline constexpr int kMaxBackwardIntegrationSize = 12;
+
 /// Error threshold of "accurate" in the summary (issue 6).
 inline constexpr double kAccurateRelativeError = 1e-8;
 
