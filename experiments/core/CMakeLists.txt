@@ -1,3 +1,5 @@
+# Source-file properties are directory-scoped: TARGET_DIRECTORY makes them
+# reach the qsddre_experiments target, which is created one directory up.
 find_package(Git QUIET)
 set(QSDDRE_GIT_REVISION "unknown")
 if(GIT_FOUND)
@@ -6,7 +8,7 @@ if(GIT_FOUND)
     OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _qsddre_bt)
-set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(provenance.cpp TARGET_DIRECTORY qsddre_experiments PROPERTIES COMPILE_DEFINITIONS
   "QSDDRE_GIT_REVISION=\"${QSDDRE_GIT_REVISION}\";QSDDRE_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";QSDDRE_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_qsddre_bt}}\"")
 
 find_package(nlohmann_json 3 REQUIRED)
@@ -14,7 +16,7 @@ find_package(CLI11 CONFIG REQUIRED)
 # header-only; needed only to build the library, not by its users
 target_link_libraries(qsddre_experiments PRIVATE
   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:CLI11::CLI11>)
-set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(scenario.cpp TARGET_DIRECTORY qsddre_experiments PROPERTIES COMPILE_DEFINITIONS
   "QSDDRE_SCENARIO_DIR=\"${PROJECT_SOURCE_DIR}/experiments/scenarios\"")
 
 target_sources(qsddre_experiments PRIVATE
