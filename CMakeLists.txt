@@ -14,6 +14,7 @@ option(QSDDRE_WERROR "Treat compiler warnings in project code as errors (CI)" OF
 option(QSDDRE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(QSDDRE_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(QSDDRE_BUILD_EXPERIMENTS "Build the experiment binaries" ON)
+option(QSDDRE_SANITIZE "Built with ASan/UBSan (set by the sanitize preset): tests that replace the allocator are skipped" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

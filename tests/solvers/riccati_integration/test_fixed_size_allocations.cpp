@@ -15,6 +15,11 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// The replacement operator new below allocates with malloc, so free is the
+// matching release; GCC's -Wmismatched-new-delete (seen at -O1 with the
+// sanitizers) cannot see through the replacement.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
