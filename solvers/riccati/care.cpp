@@ -1,5 +1,6 @@
 // CARE by the ordered Schur method and by Newton–Kleinman (see care.hpp).
 #include "solvers/riccati/care.hpp"
+#include "solvers/common/format.hpp"
 
 #include <cmath>
 #include <complex>
@@ -12,12 +13,6 @@ namespace qsddre::riccati {
 
 namespace {
 
-std::string fmt(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 
 // dgees selectors: eigenvalues that go to the top-left block T11.
 int select_open_left_half_plane(const double* real_part, const double* /*imag_part*/) { return *real_part < 0.0; }
@@ -71,7 +66,7 @@ CareReport CareSolver::finish(const Eigen::Ref<const Matrix>& A, const Eigen::Re
   if (!(report.relative_residual <= options.max_relative_residual)) {
     report.status = RiccatiStatus::InaccurateResult;
     report.message = "CARE relative residual ||A^T X + X A - X S X + Q||_F / ||X||_F = " +
-                     fmt(report.relative_residual) + " exceeds " + fmt(options.max_relative_residual);
+                     format_number(report.relative_residual) + " exceeds " + format_number(options.max_relative_residual);
   }
   return report;
 }
@@ -111,9 +106,9 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
   const double axis_tolerance = options.imaginary_axis_tolerance * h_norm;
   if (std::abs(wr_(closest)) <= axis_tolerance || info == n2 + 2 || sdim != n) {
     report.status = RiccatiStatus::HamiltonianImaginaryAxis;
-    report.message = "Hamiltonian eigenvalue " + fmt(wr_(closest)) + (wi_(closest) < 0 ? " - " : " + ") +
-                     fmt(std::abs(wi_(closest))) + "i lies within " + fmt(axis_tolerance) +
-                     " of the imaginary axis (tolerance " + fmt(options.imaginary_axis_tolerance) +
+    report.message = "Hamiltonian eigenvalue " + format_number(wr_(closest)) + (wi_(closest) < 0 ? " - " : " + ") +
+                     format_number(std::abs(wi_(closest))) + "i lies within " + format_number(axis_tolerance) +
+                     " of the imaginary axis (tolerance " + format_number(options.imaginary_axis_tolerance) +
                      " * ||H||_F); " + std::to_string(sdim) + " of " + std::to_string(n2) +
                      " eigenvalues selected, need " + std::to_string(n);
     return report;
@@ -131,8 +126,8 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
   if (!(report.rcond_u11 >= options.min_rcond_u11)) {
     report.status = RiccatiStatus::NoStabilizingSolution;
     report.message = "basis U11 of the " + std::string(stabilizing ? "stable" : "anti-stable") +
-                     " invariant subspace is singular: rcond(U11) = " + fmt(report.rcond_u11) + " < " +
-                     fmt(options.min_rcond_u11);
+                     " invariant subspace is singular: rcond(U11) = " + format_number(report.rcond_u11) + " < " +
+                     format_number(options.min_rcond_u11);
     return report;
   }
   Xt_ = U_.bottomLeftCorner(n_, n_).transpose();

@@ -1,5 +1,6 @@
 // Closed-form finite-horizon solver, paper Section 5 (see closed_form_solver.hpp).
 #include "solvers/riccati/closed_form_solver.hpp"
+#include "solvers/common/format.hpp"
 
 #include <cmath>
 #include <limits>
@@ -10,12 +11,6 @@
 namespace qsddre::riccati {
 
 namespace {
-std::string fmt(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
 }  // namespace
 
@@ -93,8 +88,8 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = d;
       result.status = RiccatiStatus::SingularTerminalDifference;
-      result.message = "F - K_ss is singular: rcond(F - K_ss) = " + fmt(rcond) + ", ||F - K_ss||_F = " +
-                       fmt(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
+      result.message = "F - K_ss is singular: rcond(F - K_ss) = " + format_number(rcond) + ", ||F - K_ss||_F = " +
+                       format_number(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
       return false;
     }
     work2_ = lu_.inverse();  // Pf
@@ -135,7 +130,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   P_schur_.noalias() += work_ * exp_.transpose();
   if (!P_schur_.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
-    result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + fmt(ex.norm) + " at tau = " + fmt(tau) + " s";
+    result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " + format_number(tau) + " s";
     return;
   }
   // K = K_ss + V Pt^-1 V^T
@@ -162,13 +157,13 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
       k_error / std::max({result.K.norm(), K_ss_.norm(), std::numeric_limits<double>::min()});
   if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
-    result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + fmt(ex.norm) + " at tau = " +
-                     fmt(tau) + " s";
+    result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " +
+                     format_number(tau) + " s";
   } else if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
     result.status = RiccatiStatus::InaccurateResult;
-    result.message = "closed-form rounding-error estimate ||dK||/||K|| = " + fmt(result.diagnostics.error_estimate) +
-                     " exceeds " + fmt(options_.max_error_estimate) + " at tau = " + fmt(tau) +
-                     " s (||exp(-Acl tau)||_F = " + fmt(ex.norm) + ", ||P^-1||_F = " + fmt(pinv_norm) + ")";
+    result.message = "closed-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
+                     " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) +
+                     " s (||exp(-Acl tau)||_F = " + format_number(ex.norm) + ", ||P^-1||_F = " + format_number(pinv_norm) + ")";
   }
 }
 

@@ -1,5 +1,6 @@
 // Validation and result checks shared by every finite-horizon Riccati solver.
 #include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/common/format.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -66,12 +67,6 @@ bool all_finite(const Mat& X) {
   return X.allFinite();
 }
 
-std::string fmt(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 
 constexpr double kInputSymmetryTolerance = 1e3 * std::numeric_limits<double>::epsilon();
 constexpr double kResultSymmetryTolerance = 1e-8;
@@ -95,28 +90,28 @@ bool validate(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>&
        << ", F " << p.F.rows() << "x" << p.F.cols() << " (need A, Q, F n x n, B n x m, R m x m, n, m >= 1)";
     return fail(RiccatiStatus::DimensionMismatch, os.str());
   }
-  if (!std::isfinite(horizon_s)) return fail(RiccatiStatus::NonFiniteInput, "horizon_s is " + fmt(horizon_s));
+  if (!std::isfinite(horizon_s)) return fail(RiccatiStatus::NonFiniteInput, "horizon_s is " + format_number(horizon_s));
   if (horizon_s < 0.0)
-    return fail(RiccatiStatus::NegativeHorizon, "horizon_s = " + fmt(horizon_s) + " is negative (need tf - t >= 0)");
+    return fail(RiccatiStatus::NegativeHorizon, "horizon_s = " + format_number(horizon_s) + " is negative (need tf - t >= 0)");
   const char* names[] = {"A", "B", "Q", "R", "F"};
   const bool finite[] = {all_finite(p.A), all_finite(p.B), all_finite(p.Q), all_finite(p.R), all_finite(p.F)};
   for (int i = 0; i < 5; ++i)
     if (!finite[i]) return fail(RiccatiStatus::NonFiniteInput, std::string(names[i]) + " has a non-finite entry");
   if (relative_asymmetry(p.R) > kInputSymmetryTolerance)
     return fail(RiccatiStatus::RNotPositiveDefinite,
-                "R is not symmetric: ||R - R^T||_F / ||R||_F = " + fmt(relative_asymmetry(p.R)));
+                "R is not symmetric: ||R - R^T||_F / ||R||_F = " + format_number(relative_asymmetry(p.R)));
   Eigen::LLT<Eigen::Matrix<double, M, M>> llt(p.R);
   if (llt.info() != Eigen::Success)
     return fail(RiccatiStatus::RNotPositiveDefinite,
-                "R is not positive definite: min eigenvalue " + fmt(min_symmetric_eigenvalue(p.R)));
+                "R is not positive definite: min eigenvalue " + format_number(min_symmetric_eigenvalue(p.R)));
   auto check_psd = [&](const Eigen::Matrix<double, N, N>& X, const char* name, RiccatiStatus s) {
     const double asym = relative_asymmetry(X);
     if (asym > kInputSymmetryTolerance)
-      return fail(s, std::string(name) + " is not symmetric: ||X - X^T||_F / ||X||_F = " + fmt(asym));
+      return fail(s, std::string(name) + " is not symmetric: ||X - X^T||_F / ||X||_F = " + format_number(asym));
     if (certainly_psd(X)) return true;
     const double lmin = min_symmetric_eigenvalue(X);
     if (lmin < -kPsdTolerance * std::max(1.0, X.norm()))
-      return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + fmt(lmin));
+      return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + format_number(lmin));
     return true;
   };
   return check_psd(p.Q, "Q", RiccatiStatus::QNotSymmetricPsd) &&
@@ -134,14 +129,14 @@ void check_result(RiccatiResult<N>& r) {
   const double asym = relative_asymmetry(r.K);
   if (asym > kResultSymmetryTolerance) {
     r.status = RiccatiStatus::LossOfSymmetry;
-    r.message = "K lost symmetry: ||K - K^T||_F / ||K||_F = " + fmt(asym);
+    r.message = "K lost symmetry: ||K - K^T||_F / ||K||_F = " + format_number(asym);
     return;
   }
   if (certainly_psd(r.K)) return;
   const double lmin = min_symmetric_eigenvalue(r.K);
   if (lmin < -1e-8 * std::max(1.0, r.K.norm())) {
     r.status = RiccatiStatus::LossOfDefiniteness;
-    r.message = "K lost definiteness: min eigenvalue " + fmt(lmin);
+    r.message = "K lost definiteness: min eigenvalue " + format_number(lmin);
   }
 }
 

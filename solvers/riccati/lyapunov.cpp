@@ -1,5 +1,6 @@
 // Bartels–Stewart Lyapunov solver (see lyapunov.hpp).
 #include "solvers/riccati/lyapunov.hpp"
+#include "solvers/common/format.hpp"
 
 #include <cmath>
 #include <complex>
@@ -11,12 +12,6 @@
 namespace qsddre::riccati {
 
 namespace {
-std::string fmt(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 }  // namespace
 
 double min_eigenvalue_pair_sum(const Eigen::VectorXd& wr, const Eigen::VectorXd& wi) {
@@ -72,14 +67,14 @@ LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Ma
   if (info == 1) {
     report.status = RiccatiStatus::SingularLyapunovOperator;
     report.message = "Lyapunov operator is singular: min |lambda_i + lambda_j| of A = " +
-                     fmt(min_eigenvalue_pair_sum(wr_, wi_));
+                     format_number(min_eigenvalue_pair_sum(wr_, wi_));
     return report;
   }
   if (report.scale != 1.0) Y /= report.scale;
   if (report.scale < 1.0 || !Y.allFinite()) {
     report.status = RiccatiStatus::SingularLyapunovOperator;
-    report.message = "Lyapunov solution overflows: dtrsyl scale = " + fmt(report.scale) +
-                     ", min |lambda_i + lambda_j| of A = " + fmt(min_eigenvalue_pair_sum(wr_, wi_));
+    report.message = "Lyapunov solution overflows: dtrsyl scale = " + format_number(report.scale) +
+                     ", min |lambda_i + lambda_j| of A = " + format_number(min_eigenvalue_pair_sum(wr_, wi_));
   }
   return report;
 }
