@@ -82,10 +82,7 @@ int main(int argc, char** argv) {
               << (quick ? " quick" : "") << "\n";
     const auto plant_rows = qe::run_plant_integrator_study(cases, settings, notes);
 
-    const qq::QuadrotorParameters plant;
-    auto problems = qe::quadrotor_subsystem_problems(plant, {qe::envelope_states()[1]},
-                                                     qe::regulation_translation_weights(),
-                                                     qe::regulation_orientation_weights(), "regulation_");
+    auto problems = qe::cobra_peak_pitch_problems();
     problems.push_back(qe::stiff_problem());
     const auto riccati_rows =
         qe::run_riccati_integration_study(problems, quick ? std::vector<double>{1.0} : std::vector<double>{1.0, 10.0}, quick);

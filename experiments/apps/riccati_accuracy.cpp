@@ -16,12 +16,7 @@ namespace {
 
 std::vector<qe::StudyProblem> problem_set(bool quick) {
   std::vector<qe::StudyProblem> problems{qe::scalar_problem(), qe::stiff_problem(), qe::davison_maki_hard_problem()};
-  const qsddre::quadrotor::QuadrotorParameters plant;
-  auto states = qe::envelope_states();
-  if (quick) states.resize(2);
-  for (auto& p : qe::quadrotor_subsystem_problems(plant, states, qe::regulation_translation_weights(),
-                                                  qe::regulation_orientation_weights(), "regulation_"))
-    problems.push_back(std::move(p));
+  for (auto& p : qe::flown_quadrotor_problems(quick)) problems.push_back(std::move(p));
   for (int n : quick ? std::vector<int>{6, 12} : std::vector<int>{6, 12, 24, 48})
     problems.push_back(qe::random_problem(n, 20221101));
   return problems;
@@ -71,11 +66,13 @@ int main(int argc, char** argv) {
             << "\n";
   try {
     const auto rows = qe::run_accuracy_study(problems, solvers, horizons);
-    const auto summary = qe::summarise_accuracy(rows);
+    auto summary = qe::summarise_accuracy(rows);
+    qe::add_breakdown_predictions(summary, problems);
     qe::ExperimentOutput output(qe::accuracy_table(rows));
     const qe::Table summary_table = qe::accuracy_summary_table(summary);
     output.files.emplace_back("summary.csv", summary_table.csv());
     output.files.emplace_back("summary.md", summary_table.markdown());
+    output.files.emplace_back("problems.csv", qe::problem_table(problems).csv());
     for (const auto& p : problems) {
       const std::string csv = "errors_" + p.name + ".csv";
       output.files.emplace_back(csv, error_curves_csv(rows, p.name, solvers, horizons));

@@ -1,5 +1,6 @@
 # The solver study (issue 6): problem set, accuracy evaluation.
 target_sources(qsddre_experiments PRIVATE
+  breakdown_theory.cpp
   closed_loop_matrix.cpp
   integrator_study.cpp
   open_loop_manoeuvre.cpp

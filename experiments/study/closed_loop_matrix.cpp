@@ -4,38 +4,15 @@
 #include <cmath>
 
 #include "experiments/core/flight.hpp"
-#include "models/quadrotor/quaternion.hpp"
-#include "models/quadrotor/sdc_factorisation.hpp"
+#include "experiments/study/quadrotor_problems.hpp"
 #include "solvers/riccati/reference_solution.hpp"
 
 namespace qsddre::experiments {
 
 namespace {
 
-namespace qs = quadrotor::quaternion_state;
-
 Eigen::MatrixXd gain(const riccati::DynamicProblem& p, const Eigen::MatrixXd& K) {
   return p.R.llt().solve(p.B.transpose() * K);
-}
-
-// The frozen problems the cascade solves at logged state x and time t: the
-// SDC matrices of Section 6 with the scenario's weights. The attitude is taken
-// in the hemisphere q0 >= 0 (the controller picks the hemisphere closest to
-// q_des, which is the same one away from large attitude errors).
-struct SampledProblems {
-  riccati::DynamicProblem translation, orientation;
-};
-
-SampledProblems problems_at(const Scenario& s, const quadrotor::QuaternionState& x_logged) {
-  quadrotor::QuaternionState x = x_logged;
-  if (x(qs::kQuaternion) < 0.0) x.segment<4>(qs::kQuaternion) *= -1.0;
-  const auto& c = s.controller;
-  const auto t = quadrotor::translation_sdc(c.plant, x, c.sdc);
-  const auto o = quadrotor::orientation_sdc(c.plant, x, c.sdc);
-  return {{t.state_matrix, t.input_matrix, c.translation.state_weight, c.translation.input_weight,
-           c.translation.terminal_weight},
-          {o.state_matrix, o.input_matrix, c.orientation.state_weight, c.orientation.input_weight,
-           c.orientation.terminal_weight}};
 }
 
 // Largest gain difference of `solver_name` against the reference over
@@ -47,7 +24,7 @@ std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSer
                                                 const std::string& solver_name, int samples) {
   auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
   auto solver = registry.create(solver_name, s.controller.solver_options);
-  const std::size_t t_col = series.column_index("t_s"), first = series.column_index("x_m");
+  const std::size_t t_col = series.column_index("t_s");
   struct Worst {
     double difference = 0.0, scale = 0.0;
     void add(const riccati::DynamicProblem& problem, const riccati::ReferenceSolution& ref, const Eigen::MatrixXd& K,
@@ -62,10 +39,9 @@ std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSer
   const std::size_t rows = series.row_count();
   for (int k = 0; k < samples && rows > 0; ++k) {
     const std::size_t r = (rows - 1) * static_cast<std::size_t>(k) / std::max(1, samples - 1);
-    quadrotor::QuaternionState x;
-    for (int i = 0; i < qs::kSize; ++i) x(i) = series.value(r, first + i);
+    const quadrotor::QuaternionState x = logged_quaternion_state(series, r);
     const double horizon_s = std::max(s.final_time_s - series.value(r, t_col), 0.0);
-    const SampledProblems p = problems_at(s, x);
+    const SubsystemProblems p = subsystem_problems_at(s, x);
     for (auto [problem, worst] : {std::pair{&p.translation, &translation}, std::pair{&p.orientation, &orientation}}) {
       const auto ref = riccati::reference_riccati_solution(*problem, horizon_s);
       const auto got = solver->solve(*problem, horizon_s);

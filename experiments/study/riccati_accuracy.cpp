@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
+#include "experiments/study/breakdown_theory.hpp"
 #include "solvers/riccati/reference_solution.hpp"
 
 namespace qsddre::experiments {
@@ -87,7 +89,7 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
     auto it = index.find(key);
     if (it == index.end()) {
       it = index.emplace(key, out.size()).first;
-      out.push_back({row.solver, row.problem, 0.0, "none", std::nan(""), 0});
+      out.push_back({row.solver, row.problem, 0.0, "none", std::nan(""), 0, std::nan(""), "n/a"});
       still_accurate[it->second] = true;
     }
     AccuracySummary& s = out[it->second];
@@ -115,6 +117,29 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
   return out;
 }
 
+void add_breakdown_predictions(std::vector<AccuracySummary>& summary, const std::vector<StudyProblem>& problems,
+                               const riccati::RiccatiSolverOptions& options) {
+  std::map<std::string, std::pair<const StudyProblem*, HamiltonianRates>> by_name;
+  for (const auto& p : problems) by_name.emplace(p.name, std::make_pair(&p, hamiltonian_rates(p.problem)));
+  for (auto& s : summary) {
+    const auto it = by_name.find(s.problem);
+    if (it == by_name.end()) throw std::invalid_argument("add_breakdown_predictions: unknown problem " + s.problem);
+    const BreakdownPrediction p = predicted_breakdown(s.solver, it->second.first->problem, it->second.second, options);
+    s.predicted_breakdown_horizon_s = p.horizon_s;
+    s.predicted_mechanism = p.mechanism;
+  }
+}
+
+Table problem_table(const std::vector<StudyProblem>& problems) {
+  Table t({"problem", "n", "m", "fastest_rate_per_s", "slowest_rate_per_s", "description"});
+  for (const auto& p : problems) {
+    const HamiltonianRates r = hamiltonian_rates(p.problem);
+    t.add_row({p.name, std::to_string(p.problem.A.rows()), std::to_string(p.problem.B.cols()),
+               Table::number(r.fastest_per_s, 4), Table::number(r.slowest_per_s, 4), p.description});
+  }
+  return t;
+}
+
 Table accuracy_table(const std::vector<AccuracyRow>& rows) {
   Table t({"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite",
            "solve_time_s"});
@@ -126,10 +151,12 @@ Table accuracy_table(const std::vector<AccuracyRow>& rows) {
 }
 
 Table accuracy_summary_table(const std::vector<AccuracySummary>& summary) {
-  Table t({"solver", "problem", "max_accurate_horizon_s", "first_failure", "accurate_from_s", "silent_failures"});
+  Table t({"solver", "problem", "max_accurate_horizon_s", "first_failure", "accurate_from_s", "silent_failures",
+           "predicted_breakdown_horizon_s", "predicted_mechanism"});
   for (const auto& s : summary)
     t.add_row({s.solver, s.problem, Table::number(s.max_accurate_horizon_s, 4), s.first_failure,
-               Table::number(s.accurate_from_s, 4), std::to_string(s.silent_failures)});
+               Table::number(s.accurate_from_s, 4), std::to_string(s.silent_failures),
+               Table::number(s.predicted_breakdown_horizon_s, 3), s.predicted_mechanism});
   return t;
 }
 

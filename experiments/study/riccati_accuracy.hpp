@@ -43,6 +43,10 @@ struct AccuracySummary {
   /// counted for the infinite-horizon baseline, which does not claim to solve
   /// the finite-horizon problem.
   int silent_failures = 0;
+  /// breakdown_theory.hpp: the predicted breakdown horizon (+inf none, NaN
+  /// no prediction) and its mechanism; filled by add_breakdown_predictions.
+  double predicted_breakdown_horizon_s = std::numeric_limits<double>::quiet_NaN();
+  std::string predicted_mechanism = "n/a";
 };
 
 /// The registered name of the infinite-horizon baseline.
@@ -65,6 +69,14 @@ inline constexpr const char* kInfiniteHorizonBaseline = "steady-state";
                                                               study_solver_options());
 
 [[nodiscard]] std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& rows);
+
+/// Fills the predicted breakdown of every summary row from its problem's
+/// Hamiltonian (throws std::invalid_argument for a problem not in `problems`).
+void add_breakdown_predictions(std::vector<AccuracySummary>& summary, const std::vector<StudyProblem>& problems,
+                               const riccati::RiccatiSolverOptions& options = study_solver_options());
+
+/// Per problem: name, n, m, closed-loop rates (breakdown_theory.hpp), description.
+[[nodiscard]] Table problem_table(const std::vector<StudyProblem>& problems);
 
 [[nodiscard]] Table accuracy_table(const std::vector<AccuracyRow>& rows);
 [[nodiscard]] Table accuracy_summary_table(const std::vector<AccuracySummary>& summary);

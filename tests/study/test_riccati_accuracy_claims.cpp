@@ -17,9 +17,8 @@ const std::vector<double>& horizons() {
 const std::vector<qe::AccuracyRow>& study_rows() {
   static const std::vector<qe::AccuracyRow> rows = [] {
     std::vector<qe::StudyProblem> problems{qe::scalar_problem()};
-    for (auto& p : qe::quadrotor_subsystem_problems({}, qe::envelope_states(), qe::regulation_translation_weights(),
-                                                    qe::regulation_orientation_weights(), "regulation_"))
-      problems.push_back(std::move(p));
+    // The quick set: regulation at 1 s, the Cobra at its peak pitch (flown).
+    for (auto& p : qe::flown_quadrotor_problems(true)) problems.push_back(std::move(p));
     return qe::run_accuracy_study(problems, qsddre::riccati::riccati_solver_registry<-1, -1>().names(), horizons());
   }();
   return rows;
@@ -37,7 +36,7 @@ TEST(RiccatiAccuracyClaims, LyapunovNegativeAccurateToTenThousandSecondsOnQuadro
     EXPECT_LE(r.relative_error, qe::kAccurateRelativeError) << r.problem << " at " << r.horizon_s << " s";
     EXPECT_TRUE(r.symmetric && r.positive_definite) << r.problem << " at " << r.horizon_s << " s";
   }
-  EXPECT_EQ(checked, 9 * static_cast<int>(horizons().size()));
+  EXPECT_EQ(checked, 5 * static_cast<int>(horizons().size()));  // scalar + 2 flown states x 2 subsystems
 }
 
 TEST(RiccatiAccuracyClaims, NoSolverReturnsAWrongNumberWithASuccessStatus) {
