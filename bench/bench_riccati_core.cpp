@@ -10,11 +10,13 @@
 //       warm (orientation along a smooth attitude trajectory sampled at 1 kHz:
 //             a different frozen problem at every call, warm start on)
 //       same-problem (only tau changes between calls)
+//       n:<N>/warm: a random system drifting smoothly (warm start on)
 // Counters: residual (diagnostics.relative_residual), error_estimate,
 // iterations (per call), fallbacks (per call), failures (per call).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,22 +60,29 @@ void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemP
   record(state, *solver, last, iterations);
 }
 
+// One solve per iteration on the next of `samples` (cycling), warm start on;
+// the first call, cold, is outside the timed region.
+template <class Solver, class Problem>
+void warm_along(benchmark::State& state, Solver& solver, const std::vector<Problem>& samples, double tau) {
+  (void)solver.solve(samples[0], tau);
+  typename Solver::Result last;
+  double iterations = 0;
+  std::size_t k = 1;
+  for (auto _ : state) {
+    last = solver.solve(samples[k], tau);
+    iterations += last.diagnostics.iterations;
+    k = k + 1 < samples.size() ? k + 1 : 0;
+    benchmark::DoNotOptimize(last.K.data());
+  }
+  record(state, solver, last, iterations);
+}
+
 void solver_warm_trajectory(benchmark::State& state, std::string name, double tau) {
   auto solver = rc::riccati_solver_registry<6, 3>().create(name);
   // Precomputed 1 kHz samples (set-up outside the timed region).
   std::vector<rc::SubsystemProblem> samples;
   for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
-  (void)solver->solve(samples[0], tau);  // first call is cold
-  rc::SubsystemRiccatiSolver::Result last;
-  double iterations = 0;
-  std::size_t k = 1;
-  for (auto _ : state) {
-    last = solver->solve(samples[k], tau);
-    iterations += last.diagnostics.iterations;
-    k = k + 1 < samples.size() ? k + 1 : 0;
-    benchmark::DoNotOptimize(last.K.data());
-  }
-  record(state, *solver, last, iterations);
+  warm_along(state, *solver, samples, tau);
 }
 
 void solver_same_problem(benchmark::State& state, std::string name, rc::SubsystemProblem problem) {
@@ -101,6 +110,19 @@ void solver_cold_dynamic(benchmark::State& state, std::string name, int n, doubl
     benchmark::DoNotOptimize(last.K.data());
   }
   record(state, *solver, last, iterations);
+}
+
+// A random system drifting smoothly: A_k = A + 0.05 sin(2 pi k / 256) dA, a
+// new frozen problem at every call (periodic, so cycling has no jump), warm
+// start on: the dynamic-size analogue of orientation/warm.
+void solver_warm_dynamic(benchmark::State& state, std::string name, int n, double tau) {
+  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
+  const auto base = qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n));
+  const MatrixXd drift = qt::random_stabilizable_problem(n, n / 2, 1042u + static_cast<unsigned>(n)).A;
+  constexpr int kSamples = 256;
+  std::vector<rc::DynamicProblem> samples(kSamples, base);
+  for (int k = 0; k < kSamples; ++k) samples[k].A += 0.05 * std::sin(2.0 * 3.141592653589793 * k / kSamples) * drift;
+  warm_along(state, *solver, samples, tau);
 }
 
 // ---- building blocks and SLICOT on the same inputs ----
@@ -210,10 +232,19 @@ const bool registered = [] {
                                  qt::translation_problem());
     benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,
                                  qt::orientation_hover());
-    for (int n : kDynamicSizes)
-      for (double tau : kHorizons)
+    // backward-*: dense DRE integration costs O(n^3) per RHS (CVODE's
+    // finite-difference Jacobian O(n^2) RHS more) and grows linearly with
+    // tau: the size sweep runs at the shortest horizon only (n = 48 at
+    // 100 s would take most of an hour), and without warm start (they have none).
+    const bool integrating = name.rfind("backward-", 0) == 0;
+    for (int n : kDynamicSizes) {
+      for (double tau : integrating ? std::vector<double>{kHorizons.front()} : kHorizons)
         benchmark::RegisterBenchmark((name + "/n:" + std::to_string(n) + "/cold/tau:" + tau_label(tau)).c_str(),
                                      solver_cold_dynamic, name, n, tau);
+      if (!integrating)
+        benchmark::RegisterBenchmark((name + "/n:" + std::to_string(n) + "/warm/tau:1").c_str(), solver_warm_dynamic,
+                                     name, n, 1.0);
+    }
   }
   std::vector<std::string> inputs = {"translation", "orientation"};
   for (int n : kDynamicSizes) inputs.push_back(std::to_string(n));

@@ -8,3 +8,9 @@ if(QSDDRE_BUILD_EXPERIMENTS)
     QSDDRE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_study_outputs riccati_accuracy integrator_study closed_loop_matrix)
 endif()
+
+# scripts/bench_summary.py's cost-growth fits on synthetic input.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME bench_summary_fit COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_summary.py)
+endif()
