@@ -89,7 +89,8 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
     auto it = index.find(key);
     if (it == index.end()) {
       it = index.emplace(key, out.size()).first;
-      out.push_back({row.solver, row.problem, 0.0, "none", std::nan(""), 0, std::nan(""), "n/a"});
+      out.push_back({row.solver, row.problem, 0.0, "none", std::numeric_limits<double>::infinity(), std::nan(""), 0,
+                     std::nan(""), "n/a", "n/a"});
       still_accurate[it->second] = true;
     }
     AccuracySummary& s = out[it->second];
@@ -109,6 +110,7 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
       s.max_accurate_horizon_s = row.horizon_s;
     } else {
       still_accurate[it->second] = false;
+      s.first_failure_horizon_s = row.horizon_s;
       s.first_failure = !success ? row.status + " at " + Table::number(row.horizon_s, 3) + " s"
                                  : "error " + Table::number(row.relative_error, 2) + " at " +
                                        Table::number(row.horizon_s, 3) + " s";
@@ -127,6 +129,9 @@ void add_breakdown_predictions(std::vector<AccuracySummary>& summary, const std:
     const BreakdownPrediction p = predicted_breakdown(s.solver, it->second.first->problem, it->second.second, options);
     s.predicted_breakdown_horizon_s = p.horizon_s;
     s.predicted_mechanism = p.mechanism;
+    if (!std::isnan(p.horizon_s))
+      s.prediction_brackets =
+          s.max_accurate_horizon_s <= p.horizon_s && p.horizon_s <= s.first_failure_horizon_s ? "yes" : "no";
   }
 }
 
@@ -152,11 +157,12 @@ Table accuracy_table(const std::vector<AccuracyRow>& rows) {
 
 Table accuracy_summary_table(const std::vector<AccuracySummary>& summary) {
   Table t({"solver", "problem", "max_accurate_horizon_s", "first_failure", "accurate_from_s", "silent_failures",
-           "predicted_breakdown_horizon_s", "predicted_mechanism"});
+           "first_failure_horizon_s", "predicted_breakdown_horizon_s", "predicted_mechanism", "prediction_brackets"});
   for (const auto& s : summary)
     t.add_row({s.solver, s.problem, Table::number(s.max_accurate_horizon_s, 4), s.first_failure,
                Table::number(s.accurate_from_s, 4), std::to_string(s.silent_failures),
-               Table::number(s.predicted_breakdown_horizon_s, 3), s.predicted_mechanism});
+               Table::number(s.first_failure_horizon_s, 4), Table::number(s.predicted_breakdown_horizon_s, 3),
+               s.predicted_mechanism, s.prediction_brackets});
   return t;
 }
 

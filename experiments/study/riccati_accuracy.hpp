@@ -35,6 +35,7 @@ struct AccuracySummary {
   std::string problem;
   double max_accurate_horizon_s = 0.0;  ///< largest horizon up to which every result was accurate SPD success
   std::string first_failure;            ///< what went wrong at the next horizon ("none" if never)
+  double first_failure_horizon_s = std::numeric_limits<double>::infinity();  ///< that horizon (inf if never)
   /// Smallest horizon from which every longer horizon is accurate (NaN: the
   /// longest is not). For `steady-state` this is where the infinite-horizon
   /// answer becomes the finite-horizon one.
@@ -47,6 +48,10 @@ struct AccuracySummary {
   /// no prediction) and its mechanism; filled by add_breakdown_predictions.
   double predicted_breakdown_horizon_s = std::numeric_limits<double>::quiet_NaN();
   std::string predicted_mechanism = "n/a";
+  /// "yes" if max_accurate_horizon_s <= predicted <= first_failure_horizon_s
+  /// (the prediction falls in the grid step where the breakdown was
+  /// measured), "no" otherwise, "n/a" without a prediction.
+  std::string prediction_brackets = "n/a";
 };
 
 /// The registered name of the infinite-horizon baseline.
