@@ -3,6 +3,7 @@ target_sources(qsddre_solvers PRIVATE
   riccati_ode.cpp
   state_transition_solver.cpp
   care.cpp
+  care_sign.cpp
   care_root_tracker.cpp
   closed_form_solver.cpp
   finite_horizon_solver.cpp

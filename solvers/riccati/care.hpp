@@ -52,6 +52,9 @@ struct CareOptions {
   /// Newton stops when ||X_{k+1} - X_k||_F <= tol ||X_{k+1}||_F (quadratic
   /// convergence: the iterate after such a step is accurate to rounding).
   double newton_step_tolerance = 1e-12;
+  /// Sign-function method (care_sign.hpp): iteration limit. Newton with
+  /// determinant scaling needs ~log2(spread of |eigenvalues|) + 3 steps.
+  int max_sign_iterations = 60;
 };
 
 struct CareReport {
@@ -63,7 +66,8 @@ struct CareReport {
   /// stabilising root, -(A - S X) for the anti-stabilising one (< 0 = as requested).
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;      ///< Newton iterations (0 for Schur)
-  bool fell_back = false;  ///< Newton did not converge; result is from the Schur method
+  bool fell_back = false;  ///< Newton (or the sign method) did not converge; result is from the Schur method
+  bool warm_started = false;  ///< started from the previous root (Newton–Kleinman)
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
 };
 

@@ -4,10 +4,10 @@
 namespace qsddre::riccati {
 
 template <int N, int M>
-CareRootTracker<N, M>::CareRootTracker(RootSign root, WarmStart warm_start, double imaginary_axis_tolerance)
-    : warm_start_(warm_start) {
+CareRootTracker<N, M>::CareRootTracker(RootSign root, const RiccatiSolverOptions& options)
+    : method_(options.care_method), warm_start_(options.warm_start) {
   options_.root = root;
-  options_.imaginary_axis_tolerance = imaginary_axis_tolerance;
+  options_.imaginary_axis_tolerance = options.imaginary_axis_tolerance;
 }
 
 template <int N, int M>
@@ -17,14 +17,42 @@ bool CareRootTracker<N, M>::same_as_last(const Problem& p) const {
 }
 
 template <int N, int M>
+CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S) {
+  const SignCareReport sign = sign_.solve(p.A, S, p.Q, options_);
+  if (!sign.ok()) {  // the Schur method decides, and names the reason if it fails too
+    CareReport report = care_.solve_schur(p.A, S, p.Q, options_, candidate_);
+    report.iterations = sign.iterations;
+    report.fell_back = true;
+    return report;
+  }
+  const bool stabilizing = options_.root == RootSign::Stabilizing;
+  candidate_ = stabilizing ? sign_.stabilizing() : sign_.anti_stabilizing();
+  other_ = stabilizing ? sign_.anti_stabilizing() : sign_.stabilizing();
+  have_other_ = true;
+  CareReport report;
+  report.iterations = sign.iterations;
+  report.relative_residual = stabilizing ? sign.stabilizing_relative_residual : sign.anti_stabilizing_relative_residual;
+  report.rcond_u11 = sign.basis_conditioning;
+  return report;
+}
+
+template <int N, int M>
 CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   const auto n = p.A.rows();
-  const bool warm = warm_start_ == WarmStart::On && have_root_ && root_.rows() == n;
   candidate_.resize(n, n);
-  CareReport report = warm ? care_.solve_newton(p.A, S, p.Q, root_, options_, candidate_)
-                           : care_.solve_schur(p.A, S, p.Q, options_, candidate_);
+  have_other_ = false;
+  CareReport report;
+  if (method_ == CareMethod::SignFunction) {
+    report = solve_by_sign(p, S);
+  } else if (method_ == CareMethod::Newton && warm_start_ == WarmStart::On && have_root_ && root_.rows() == n) {
+    report = care_.solve_newton(p.A, S, p.Q, root_, options_, candidate_);
+    report.warm_started = true;
+  } else {
+    report = care_.solve_schur(p.A, S, p.Q, options_, candidate_);
+  }
   if (!report.ok()) {
     have_root_ = false;
+    have_other_ = false;
     return report;
   }
   root_ = candidate_;

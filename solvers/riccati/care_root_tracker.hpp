@@ -2,17 +2,23 @@
 // The steady-state root K_ss of a frozen problem, kept across calls: the
 // piece the closed-form and steady-state solvers share.
 //
-// Cold: ordered Schur method. Warm (WarmStart::On and a previous root of the
-// same size): Newton–Kleinman from the previous root, which falls back to the
-// Schur method when it does not converge to the requested root. Newton's own
-// safeguards (closed-loop sign at every iterate, iteration limit, residual)
-// decide whether the previous root was close enough, so no separate distance
-// test on the matrices is made. An identical problem (A, B, Q, R bitwise equal
-// to the last successful one) reuses the root without solving.
+// CareMethod::SignFunction (default): both roots from one sign function of
+// the Hamiltonian (care_sign.hpp); other_root() is then available too. When
+// the sign iteration fails or is inaccurate, the Schur method decides
+// (report.fell_back) and only the requested root is known.
+// CareMethod::Schur: ordered Schur method for every new problem.
+// CareMethod::Newton with WarmStart::On: Newton–Kleinman from the previous
+// root, which falls back to the Schur method when it does not converge to the
+// requested root. Newton's own safeguards (closed-loop sign at every iterate,
+// iteration limit, residual) decide whether the previous root was close
+// enough, so no separate distance test on the matrices is made.
+// In every method an identical problem (A, B, Q, R bitwise equal to the last
+// successful one) reuses the root without solving.
 
 #include <Eigen/Core>
 
 #include "solvers/riccati/care.hpp"
+#include "solvers/riccati/care_sign.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
 
 namespace qsddre::riccati {
@@ -23,7 +29,7 @@ class CareRootTracker {
   using MatN = Eigen::Matrix<double, N, N>;
   using Problem = RiccatiProblem<N, M>;
 
-  CareRootTracker(RootSign root, WarmStart warm_start, double imaginary_axis_tolerance);
+  CareRootTracker(RootSign root, const RiccatiSolverOptions& options);
 
   /// True if A, B, Q, R equal those of the last successful solve().
   [[nodiscard]] bool same_as_last(const Problem& problem) const;
@@ -31,15 +37,23 @@ class CareRootTracker {
   /// root is root(); on failure the previous state is forgotten.
   CareReport solve(const Problem& problem, const MatN& S);
   [[nodiscard]] const MatN& root() const { return root_; }
+  /// The opposite root (anti-stabilising if root() is stabilising), when the
+  /// last successful solve found it (sign method); otherwise nullptr.
+  [[nodiscard]] const MatN* other_root() const { return have_other_ ? &other_ : nullptr; }
   [[nodiscard]] CareSolver& care() { return care_; }
   void reset() { have_root_ = false; }
 
  private:
+  CareReport solve_by_sign(const Problem& problem, const MatN& S);
+
   CareOptions options_;
+  CareMethod method_;
   WarmStart warm_start_;
   CareSolver care_;
+  SignFunctionCare<N> sign_;
   bool have_root_ = false;
-  MatN root_, candidate_;
+  bool have_other_ = false;
+  MatN root_, other_, candidate_;
   Eigen::Matrix<double, N, N> last_A_, last_Q_;
   Eigen::Matrix<double, N, M> last_B_;
   Eigen::Matrix<double, M, M> last_R_;

@@ -16,7 +16,7 @@ constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
 
 template <int N, int M>
 ClosedFormRiccatiSolver<N, M>::ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options)
-    : root_(root), options_(options), tracker_(root, options.warm_start, options.imaginary_axis_tolerance) {}
+    : root_(root), options_(options), tracker_(root, options) {}
 
 template <int N, int M>
 std::string_view ClosedFormRiccatiSolver<N, M>::name() const {
@@ -29,10 +29,47 @@ void ClosedFormRiccatiSolver<N, M>::reset() {
   cache_valid_ = false;
 }
 
+// E of Eq. (22), Acl E + E Acl^T = S: from both roots when the CARE method
+// gave them, else by Bartels–Stewart. Also the coordinates Eq. (21) is
+// evaluated in: for the positive root exp(-Acl tau) grows and P = E + M D M^T
+// is evaluated in the real Schur coordinates of Acl = V T V^T (M = e^{-T tau}
+// quasi-triangular keeps its rounding structured, which the error estimate in
+// evaluate() models); for the negative root M decays and the original
+// coordinates are as accurate (tests/solvers: 1e-8 against the reference up
+// to 1e4 s) and save a Schur decomposition per problem.
+template <int N, int M>
+bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
+  schur_coordinates_ = root_ == RootSign::Stabilizing;
+  bool have_e = false;
+  if (const MatN* other_root = tracker_.other_root()) {
+    work_ = *other_root - K_ss_;  // D with Acl^T D + D Acl - D S D = 0, E = D^-1
+    lu_.compute(work_);
+    if (lu_.rcond() >= 1e3 * kUnitRoundoff) {
+      E_ = lu_.inverse();
+      have_e = true;
+    }
+  }
+  if (!have_e || schur_coordinates_) {
+    work_ = -exponent_;  // Acl
+    LyapunovReport lyap = lyapunov_.factorize(work_);
+    if (lyap.ok() && !have_e) {
+      work2_ = -S_;
+      lyap = lyapunov_.solve_factored(work2_, E_);
+    }
+    if (!lyap.ok()) {
+      result.diagnostics = care_diagnostics_;
+      result.status = lyap.status;
+      result.message = "Lyapunov equation (22) for E: " + lyap.message;
+      return false;
+    }
+    if (schur_coordinates_) V_ = lyapunov_.schur_vectors();
+  }
+  return true;
+}
+
 template <int N, int M>
 bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   cache_valid_ = false;
-  const auto n = p.A.rows();
   // S = B R^-1 B^T
   r_factor_.compute(p.R);
   b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
@@ -46,7 +83,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   d.rcond_u11 = care.rcond_u11;
   d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
   d.iterations = care.iterations;
-  d.warm_started = care.iterations > 0;
+  d.warm_started = care.warm_started;
   d.fell_back = care.fell_back;
   if (!care.ok()) {
     result.diagnostics = d;
@@ -55,29 +92,13 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     return false;
   }
   K_ss_ = tracker_.root();
-  // Acl = A - S K_ss = V T V^T
-  closed_loop_ = p.A;
-  closed_loop_.noalias() -= S_ * K_ss_;
-  LyapunovReport lyap = lyapunov_.factorize(closed_loop_);
-  if (lyap.ok()) {
-    V_ = lyapunov_.schur_vectors();
-    T_ = lyapunov_.schur_form();
-    minus_T_ = -T_;
-    // Eq. (22) in Schur coordinates: T Et + Et T^T = V^T S V
-    work_.noalias() = S_ * V_;
-    work2_.noalias() = -V_.transpose() * work_;
-    E_schur_.resize(n, n);
-    lyap = lyapunov_.solve_schur_coordinates(work2_, E_schur_);
-  }
-  if (!lyap.ok()) {
-    result.diagnostics = d;
-    result.status = lyap.status;
-    result.message = "Lyapunov equation (22) for E: " + lyap.message;
-    return false;
-  }
-  work_ = 0.5 * (E_schur_ + E_schur_.transpose());
-  E_schur_ = work_;
-  e_norm_ = E_schur_.norm();
+  // -Acl = S K_ss - A (exponent_ becomes -T if Eq. 21 is evaluated in Schur coordinates)
+  exponent_ = -p.A;
+  exponent_.noalias() += S_ * K_ss_;
+  if (!solve_equation_22(result)) return false;
+  work_ = 0.5 * (E_ + E_.transpose());
+  E_ = work_;
+  e_norm_ = E_.norm();
   // Pf = (F - K_ss)^-1
   work_ = p.F - K_ss_;
   const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
@@ -92,14 +113,18 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
                        format_number(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
       return false;
     }
-    work2_ = lu_.inverse();  // Pf
-    // D = V^T (Pf - E) V in Schur coordinates, E already there
-    work_.noalias() = work2_ * V_;
-    D_schur_.noalias() = V_.transpose() * work_;
-    D_schur_ -= E_schur_;
-    work_ = 0.5 * (D_schur_ + D_schur_.transpose());
-    D_schur_ = work_;
-    d_norm_ = D_schur_.norm();
+    D_ = lu_.inverse();  // Pf
+    D_ -= E_;
+    work_ = 0.5 * (D_ + D_.transpose());
+    D_ = work_;
+    d_norm_ = D_.norm();
+  }
+  if (schur_coordinates_ && !terminal_is_root_) {  // E, D -> V^T (.) V; -Acl -> -T
+    work_.noalias() = E_ * V_;
+    E_.noalias() = V_.transpose() * work_;
+    work_.noalias() = D_ * V_;
+    D_.noalias() = V_.transpose() * work_;
+    exponent_ = -lyapunov_.schur_form();
   }
   last_F_ = p.F;
   cache_valid_ = true;
@@ -117,37 +142,40 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
     result.diagnostics.error_estimate = 0.0;
     return;
   }
-  // Eq. (21) in Schur coordinates: Pt = Et + e^{-T tau} Dt e^{-T^T tau}
-  const ExponentialReport ex = matrix_exponential<N>(minus_T_, tau, exp_);
+  // Eq. (21): P = E + e^{-Acl tau} D e^{-Acl^T tau}
+  const ExponentialReport ex = matrix_exponential<N>(exponent_, tau, exp_);
   result.diagnostics.exponential_norm = ex.norm;
   if (!ex.ok()) {
     result.status = ex.status;
     result.message = "exp(-Acl tau) in Eq. (21): " + ex.message;
     return;
   }
-  work_.noalias() = exp_ * D_schur_;
-  P_schur_ = E_schur_;
-  P_schur_.noalias() += work_ * exp_.transpose();
-  if (!P_schur_.allFinite()) {
+  work_.noalias() = exp_ * D_;
+  P_ = E_;
+  P_.noalias() += work_ * exp_.transpose();
+  if (!P_.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
     result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " + format_number(tau) + " s";
     return;
   }
-  // K = K_ss + V Pt^-1 V^T
-  lu_.compute(P_schur_);
+  // K = K_ss + P^-1
+  lu_.compute(P_);
   work2_ = lu_.inverse();
   const double pinv_norm = work2_.norm();
-  work_.noalias() = V_ * work2_;
   result.K = K_ss_;
-  result.K.noalias() += work_ * V_.transpose();
-  work_ = 0.5 * (result.K + result.K.transpose());
-  result.K = work_;
+  if (schur_coordinates_) {  // K = K_ss + V P^-1 V^T
+    work_.noalias() = V_ * work2_;
+    P_.noalias() = work_ * V_.transpose();
+    result.K += 0.5 * (P_ + P_.transpose());
+  } else {
+    result.K += 0.5 * (work2_ + work2_.transpose());
+  }
   // First-order rounding model of Eq. (21) evaluated as above: the product
-  // M D M^T (M = e^{-T tau}) carries a backward error n u ||D|| in D and a
+  // M D M^T (M = e^{-Acl tau}) carries a backward error n u ||D|| in D and a
   // relative error n u in M, E one of n u ||E||; inverting P maps dP to
   // Pi dP Pi. With Pi M computed: ||dK|| <~ n u (||Pi||^2 ||E||
   // + ||Pi M||^2 ||D|| + 2 ||Pi|| ||M|| ||Pi M|| ||D||).
-  work_.noalias() = work2_ * exp_;  // Pt^-1 M
+  work_.noalias() = work2_ * exp_;  // P^-1 M
   const double pinv_m_norm = work_.norm();
   const double n = static_cast<double>(result.K.rows());
   const double k_error = n * kUnitRoundoff *

@@ -10,16 +10,24 @@
 //     K   = K_ss + P^-1
 //
 // For a frozen problem this is exact (the paper's "approximation" is only the
-// neglected state dependence). Evaluated in the real Schur coordinates of Acl
-// (Acl = V T V^T, V orthogonal, from the Lyapunov solve): E, Pf - E and P are
-// kept as V^T(.)V, so the exponential is of the quasi-triangular -T tau and a
-// new horizon on the same problem costs one 6x6 exponential, two products and
-// one LU ("only tau changed" reuse of K_ss, E and the factorisation).
+// neglected state dependence).
+//
+// How E is found: with the sign-function CARE method (default) both roots are
+// known and E = (K_other - K_ss)^-1 exactly (see care_sign.hpp: D = K_other -
+// K_ss solves Acl^T D + D Acl - D S D = 0, i.e. D^-1 solves Eq. 22), so no
+// Schur form of Acl and no Lyapunov solve is needed for the negative root.
+// Otherwise (Schur or Newton method, or K_other - K_ss singular) Eq. (22) is
+// solved by Bartels–Stewart. The positive root evaluates Eq. (21) in the
+// Schur coordinates of Acl (see solve_equation_22). Everything that does not depend on tau (K_ss, Acl, E,
+// D = Pf - E and their norms) is cached, so a new horizon on the same
+// problem costs one 6x6 exponential, two products and one factorisation
+// ("only tau changed" reuse).
 //
 // Negative root (the paper's choice): Acl anti-stable, exp(-Acl tau) decays,
-// P -> E. Positive root: exp(-Acl tau) grows, P grows; the solver reports
+// P -> E and K -> K_ss^- + E^-1 = K_ss^+. Positive root: exp(-Acl tau) grows,
+// P grows; the solver reports
 // ExponentialOverflow, or InaccurateResult once its rounding-error estimate
-//   err(K)/||K|| ~ n u (||E|| + ||e^{-T tau}||^2 ||Pf - E||) ||P^-1||^2 / ||K||
+//   err(K)/||K|| ~ n u (||E|| + ||e^{-Acl tau}||^2 ||Pf - E||) ||P^-1||^2 / ||K||
 // (first-order perturbation of the inverse) exceeds options.max_error_estimate.
 // diagnostics.relative_residual is the CARE residual of K_ss: with the
 // analytic dK/dtau of Eq. (21) the DRE residual reduces to exactly that.
@@ -53,6 +61,7 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
  private:
   bool prepare(const Problem& problem, Result& result);
+  bool solve_equation_22(Result& result);
   void evaluate(double horizon_s, Result& result);
 
   RootSign root_;
@@ -64,8 +73,10 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   bool cache_valid_ = false;
   bool terminal_is_root_ = false;
   MatN last_F_;
-  // Cached per frozen problem
-  MatN S_, K_ss_, closed_loop_, V_, T_, minus_T_, E_schur_, D_schur_, work_, work2_, exp_, P_schur_;
+  // Cached per frozen problem: S, K_ss, exponent -Acl (or -T), E (Eq. 22),
+  // D = Pf - E, Schur vectors V of Acl when schur_coordinates_
+  MatN S_, K_ss_, exponent_, E_, D_, V_, work_, work2_, exp_, P_;
+  bool schur_coordinates_ = false;
   Eigen::Matrix<double, N, M> b_rinv_;
   double e_norm_ = 0.0, d_norm_ = 0.0;
   RiccatiDiagnostics care_diagnostics_;

@@ -87,13 +87,20 @@ struct RiccatiCounters {
   long fallbacks = 0;
 };
 
-enum class CareMethod { Schur, Newton };
+/// How the closed-form and steady-state solvers find the CARE root(s):
+/// SignFunction: both roots from one matrix sign function of the Hamiltonian
+///   (care_sign.hpp); no warm start (it does not need one), falls back to
+///   Schur when it fails. The fastest on the quadrotor subsystems.
+/// Schur: ordered Schur form of the Hamiltonian for every new problem.
+/// Newton: Newton–Kleinman from the previous root when warm_start is On
+///   (Schur for the first call and as fall-back).
+enum class CareMethod { SignFunction, Schur, Newton };
 enum class WarmStart { Off, On };
 enum class RootSign { Stabilizing, AntiStabilizing };
 
 /// Options shared by every registered solver; each uses what applies to it.
 struct RiccatiSolverOptions {
-  CareMethod care_method = CareMethod::Schur;
+  CareMethod care_method = CareMethod::SignFunction;
   WarmStart warm_start = WarmStart::On;
   /// relative to ||H||_F; 100 eps = at working precision (see CareOptions)
   double imaginary_axis_tolerance = 100.0 * std::numeric_limits<double>::epsilon();
@@ -140,6 +147,13 @@ class FiniteHorizonRiccatiSolver {
   RiccatiCounters counters_;
 };
 
+/// The checks solve() makes before calling a solver (shapes, finite entries,
+/// R > 0, Q and F symmetric PSD, horizon >= 0). False, with result.status and
+/// result.message naming the problem, if the problem is unusable. For callers
+/// that hand a problem to another algorithm (riccati_solve --root: a CARE).
+template <int N, int M>
+bool validate_problem(const RiccatiProblem<N, M>& problem, double horizon_s, RiccatiResult<N>& result);
+
 template <int N, int M>
 using RiccatiSolverRegistry = Registry<FiniteHorizonRiccatiSolver<N, M>, RiccatiSolverOptions>;
 
@@ -156,5 +170,7 @@ extern template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>
 extern template class FiniteHorizonRiccatiSolver<6, 3>;
 extern template RiccatiSolverRegistry<Eigen::Dynamic, Eigen::Dynamic>& riccati_solver_registry();
 extern template RiccatiSolverRegistry<6, 3>& riccati_solver_registry();
+extern template bool validate_problem(const DynamicProblem&, double, RiccatiResult<Eigen::Dynamic>&);
+extern template bool validate_problem(const SubsystemProblem&, double, RiccatiResult<6>&);
 
 }  // namespace qsddre::riccati

@@ -5,7 +5,7 @@ namespace qsddre::riccati {
 
 template <int N, int M>
 SteadyStateRiccatiSolver<N, M>::SteadyStateRiccatiSolver(const RiccatiSolverOptions& options)
-    : tracker_(RootSign::Stabilizing, options.warm_start, options.imaginary_axis_tolerance) {}
+    : tracker_(RootSign::Stabilizing, options) {}
 
 template <int N, int M>
 void SteadyStateRiccatiSolver<N, M>::do_solve(const Problem& p, double /*horizon_s*/, Result& result) {
@@ -27,7 +27,7 @@ void SteadyStateRiccatiSolver<N, M>::do_solve(const Problem& p, double /*horizon
   d.rcond_u11 = care.rcond_u11;
   d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
   d.iterations = care.iterations;
-  d.warm_started = care.iterations > 0;
+  d.warm_started = care.warm_started;
   d.fell_back = care.fell_back;
   if (!care.ok()) {
     result.status = care.status;

@@ -2,8 +2,9 @@
 // `steady-state`: the infinite-horizon SDRE baseline, K = K_ss^+ (stabilising
 // root of the CARE, Eq. 16) for every horizon. It ignores F and the horizon by
 // design (so K(tau = 0) != F in general). diagnostics.relative_residual is the
-// CARE residual of the returned K. Warm start and the identical-problem reuse
-// come from CareRootTracker.
+// CARE residual of the returned K. The CARE method (sign function by
+// default), warm start and the identical-problem reuse come from
+// CareRootTracker.
 
 #include <Eigen/Cholesky>
 

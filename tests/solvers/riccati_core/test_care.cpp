@@ -1,4 +1,4 @@
-// CARE (Schur and Newton–Kleinman) against the CAREX benchmark collection as
+// CARE (Schur, Newton–Kleinman, sign function) against the CAREX benchmark collection as
 // SciPy's test suite runs it, both spellings of the negative root, and every
 // failure status the CARE produces.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "solvers/riccati/care.hpp"
+#include "solvers/riccati/care_sign.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
@@ -267,3 +268,86 @@ TEST(Care, ReportsDiagnostics) {
 }
 
 }  // namespace
+
+// ---- Sign-function method (care_sign.hpp): both roots at once -------------
+
+namespace sign_tests {
+
+using qsddre::riccati::SignFunctionCare;
+
+// Independent checks of a claimed root pair: SciPy's residual formula and the
+// closed-loop spectra by Eigen's eigenvalue solver (not the sign iteration).
+void expect_true_root_pair(const CarexCase& c, const MatrixXd& S, const MatrixXd& X_plus, const MatrixXd& X_minus) {
+  // 1e-8: the acceptance threshold of every CARE method here (CareOptions).
+  EXPECT_LE(scipy_residual(c, X_plus).norm() / std::max(X_plus.norm(), c.Q.norm()), 1e-8);
+  EXPECT_LE(scipy_residual(c, X_minus).norm() / std::max(X_minus.norm(), c.Q.norm()), 1e-8);
+  EXPECT_LT(Eigen::VectorXcd((c.A - S * X_plus).eigenvalues()).real().maxCoeff(), 0.0);
+  EXPECT_GT(Eigen::VectorXcd((c.A - S * X_minus).eigenvalues()).real().minCoeff(), 0.0);
+}
+
+TEST_P(Carex, SignFunctionSucceedsWithTrueRootsOrReportsFailure) {
+  const CarexCase& c = GetParam();
+  const MatrixXd S = c.B * c.R.lu().solve(c.B.transpose());
+  SignFunctionCare<Eigen::Dynamic> sign;
+  const auto report = sign.solve(c.A, S, c.Q, CareOptions{});
+  SCOPED_TRACE(std::string(c.name) + ": " + std::string(to_string(report.status)) + " " + report.message);
+  if (report.ok())
+    expect_true_root_pair(c, S, sign.stabilizing(), sign.anti_stabilizing());
+  else
+    EXPECT_FALSE(report.message.empty());
+}
+
+TEST(CareSign, BothRootsMatchTheOrderedSchurMethod) {
+  for (int n : {2, 6, 12, 24}) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+      const auto p = qsddre::testing::random_stabilizable_problem(n, std::max(1, n / 3), seed);
+      const MatrixXd S = qsddre::testing::input_weight_s(p.B, p.R);
+      SignFunctionCare<Eigen::Dynamic> sign;
+      const auto report = sign.solve(p.A, S, p.Q, CareOptions{});
+      ASSERT_TRUE(report.ok()) << "n = " << n << ": " << report.message;
+      CareSolver care;
+      CareOptions anti;
+      anti.root = RootSign::AntiStabilizing;
+      MatrixXd X_plus(n, n), X_minus(n, n);
+      ASSERT_TRUE(care.solve_schur(p.A, S, p.Q, CareOptions{}, X_plus).ok());
+      ASSERT_TRUE(care.solve_schur(p.A, S, p.Q, anti, X_minus).ok());
+      // 1e-9: both methods are accurate to ~cond * eps; these random CAREs
+      // have residuals ~1e-14 in both, so 5 digits of margin for conditioning.
+      EXPECT_TRUE(qsddre::testing::matrices_near(sign.stabilizing(), X_plus, 1e-9)) << "n = " << n;
+      EXPECT_TRUE(qsddre::testing::matrices_near(sign.anti_stabilizing(), X_minus, 1e-9)) << "n = " << n;
+    }
+  }
+}
+
+TEST(CareSign, FixedSizeQuadrotorRootsMatchAndConvergeQuickly) {
+  for (const auto& p : {qsddre::testing::translation_problem(), qsddre::testing::orientation_hover(),
+                        qsddre::testing::orientation_along_trajectory(0.7)}) {
+    const Eigen::Matrix<double, 6, 6> S = qsddre::testing::input_weight_s(p.B, p.R);
+    SignFunctionCare<6> sign;
+    const auto report = sign.solve(p.A, S, p.Q, CareOptions{});
+    ASSERT_TRUE(report.ok()) << report.message;
+    EXPECT_LE(report.iterations, 12) << "scaled Newton + Newton–Schulz needs few steps here";
+    // Rounding level: the balanced Schur method reaches ~1e-15 on these too.
+    EXPECT_LT(report.stabilizing_relative_residual, 1e-13);
+    EXPECT_LT(report.anti_stabilizing_relative_residual, 1e-13);
+    CareSolver care;
+    MatrixXd X_plus(6, 6);
+    ASSERT_TRUE(care.solve_schur(p.A, S, p.Q, CareOptions{}, X_plus).ok());
+    EXPECT_TRUE(qsddre::testing::matrices_near(sign.stabilizing(), X_plus, 1e-10));
+  }
+}
+
+TEST(CareSign, ImaginaryAxisEigenvaluesAreAFailureNotARoot) {
+  // Undamped oscillator, no input: H has eigenvalues +-i, there is no dichotomy.
+  const MatrixXd A = mat(2, 2, {0, 1, -1, 0});
+  SignFunctionCare<Eigen::Dynamic> sign;
+  const auto report = sign.solve(A, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2), CareOptions{});
+  EXPECT_FALSE(report.ok());
+  EXPECT_FALSE(report.message.empty());
+  // x' = 0 with no input: eigenvalue 0, Z singular at the first step.
+  const auto zero = sign.solve(MatrixXd::Zero(1, 1), MatrixXd::Zero(1, 1), MatrixXd::Zero(1, 1), CareOptions{});
+  EXPECT_EQ(zero.status, RiccatiStatus::HamiltonianImaginaryAxis);
+  EXPECT_NE(zero.message.find("singular"), std::string::npos) << zero.message;
+}
+
+}  // namespace sign_tests

@@ -17,19 +17,21 @@ using Eigen::MatrixXd;
 using qsddre::riccati::RiccatiStatus;
 namespace rc = qsddre::riccati;
 
-std::unique_ptr<rc::SubsystemRiccatiSolver> make6(const std::string& name, rc::WarmStart warm = rc::WarmStart::On) {
+std::unique_ptr<rc::SubsystemRiccatiSolver> make6(const std::string& name, rc::WarmStart warm = rc::WarmStart::On,
+                                                  rc::CareMethod method = rc::CareMethod::SignFunction) {
   rc::RiccatiSolverOptions options;
   options.warm_start = warm;
+  options.care_method = method;
   return rc::riccati_solver_registry<6, 3>().create(name, options);
 }
 std::unique_ptr<rc::DynamicRiccatiSolver> make_dynamic(const std::string& name) {
   return rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
 }
 
-TEST(ClosedForm, WarmStartAlongTrajectoryEqualsCold) {
+TEST(ClosedForm, NewtonWarmStartAlongTrajectoryEqualsCold) {
   for (const char* name : {"lyapunov-negative", "lyapunov-positive", "steady-state"}) {
-    auto warm = make6(name, rc::WarmStart::On);
-    auto cold = make6(name, rc::WarmStart::Off);
+    auto warm = make6(name, rc::WarmStart::On, rc::CareMethod::Newton);
+    auto cold = make6(name, rc::WarmStart::Off, rc::CareMethod::Newton);
     for (int step = 0; step < 500; ++step) {  // 0.5 s at 1 kHz
       const double t = 1e-3 * step;
       const auto p = step % 2 == 0 ? qsddre::testing::orientation_along_trajectory(t)
@@ -48,6 +50,31 @@ TEST(ClosedForm, WarmStartAlongTrajectoryEqualsCold) {
     EXPECT_LE(c.fallbacks, c.warm_starts);
     EXPECT_EQ(cold->counters().warm_starts, 0);
     EXPECT_EQ(c.failures, 0);
+  }
+}
+
+// The default CARE method (sign function, both roots, E = (K_other - K_ss)^-1)
+// against the ordered Schur method with Bartels–Stewart for Eq. (22): two
+// independent routes to the same K along a trajectory.
+TEST(ClosedForm, SignFunctionRouteEqualsSchurRoute) {
+  for (const char* name : {"lyapunov-negative", "lyapunov-positive", "steady-state"}) {
+    auto sign = make6(name, rc::WarmStart::On, rc::CareMethod::SignFunction);
+    auto schur = make6(name, rc::WarmStart::Off, rc::CareMethod::Schur);
+    for (int step = 0; step < 300; ++step) {
+      const double t = 1e-2 * step;
+      const auto p = step % 3 == 0 ? qsddre::testing::translation_problem()
+                                   : qsddre::testing::orientation_along_trajectory(t);
+      const double tau = std::min(10.0 - t, 1.0);
+      const auto r_sign = sign->solve(p, tau);
+      const auto r_schur = schur->solve(p, tau);
+      ASSERT_TRUE(r_sign.ok()) << name << " step " << step << ": " << r_sign.message;
+      ASSERT_TRUE(r_schur.ok()) << r_schur.message;
+      // Issue 3's warm-vs-cold tolerance: both are backward stable, the
+      // subsystems are well conditioned (CARE residuals ~1e-15).
+      EXPECT_TRUE(qsddre::testing::matrices_near(r_sign.K, r_schur.K, 1e-10)) << name << " step " << step;
+      EXPECT_FALSE(r_sign.diagnostics.fell_back) << name << " step " << step << ": the sign iteration converged";
+    }
+    EXPECT_EQ(sign->counters().warm_starts, 0) << "the sign method has no warm start";
   }
 }
 
@@ -198,7 +225,9 @@ TEST(SteadyState, ReturnsStabilizingRootIgnoringHorizonAndF) {
   for (double tau : {0.0, 1.0, 1e6}) {
     const auto r = solver->solve(p, tau);
     ASSERT_TRUE(r.ok());
-    EXPECT_MATRIX_NEAR(r.K, K_plus, 0.0);  // the same Schur computation
+    // Default CARE method is the sign function, an independent route to the
+    // same root: agreement to rounding (the CARE is well conditioned).
+    EXPECT_MATRIX_NEAR(r.K, K_plus, 1e-14);
     EXPECT_LT(r.diagnostics.relative_residual, 1e-14);
   }
 }

@@ -1,0 +1,80 @@
+#pragma once
+// Both roots of the CARE (paper Eq. 16) from one matrix sign function of the
+// Hamiltonian H = [[A, -S], [-Q, -A^T]] (Roberts 1971; Byers 1987):
+//
+//     W = sign(H),  W [I; X+] = -[I; X+],  W [I; X-] = [I; X-]
+//
+// i.e. the stabilising root X+ spans the null space of W + I and the
+// anti-stabilising root X- that of W - I; each is the solution of a
+// consistent 2n x n least-squares problem (Householder QR):
+//
+//     [W12; W22 + I] X+ = -[W11 + I; W21],   [W12; W22 - I] X- = -[W11 - I; W21].
+//
+// W by Newton's iteration Z <- (c Z + Z^-1 / c) / 2 with determinant scaling
+// c = |det Z|^(-1/2n) while far from convergence, then the inverse-free
+// Newton–Schulz iteration Z <- Z (3 I - Z^2) / 2 once ||Z^2 - I||_1 < 1/4
+// (quadratic convergence in that ball; two products instead of an inverse).
+//
+// Why it is here: the closed form of Section 5 needs K_ss and the
+// solution E of Eq. (22); with both roots, E = (K_other - K_ss)^-1 exactly
+// (subtracting the two CAREs gives Acl^T D + D Acl - D S D = 0 for
+// D = K_other - K_ss, Acl = A - S K_ss; multiply by D^-1 on both sides), so one
+// sign function replaces the ordered 12 x 12 Schur form, the Schur form of
+// Acl and the Lyapunov solve. On the quadrotor subsystems it needs 3
+// (translation) and 6 (orientation) inverses of a 12 x 12 matrix and reaches
+// the residual of the balanced Schur method (tests/solvers/riccati_core).
+//
+// Failure is reported, never guessed: an eigenvalue on (or close to) the
+// imaginary axis makes Z singular or stops convergence; the caller then runs
+// the Schur method, which names the eigenvalue. Fixed-size (N = 6) solves do
+// not allocate.
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/QR>
+
+#include "solvers/riccati/care.hpp"
+
+namespace qsddre::riccati {
+
+struct SignCareReport {
+  RiccatiStatus status = RiccatiStatus::Success;
+  std::string message;
+  int iterations = 0;  ///< Newton plus Newton–Schulz steps
+  double stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  double anti_stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  /// min over both least-squares bases of min|r_ii| / max|r_ii| of their R factor
+  /// (a cheap conditioning signal of the inverted bases, not an rcond estimate).
+  double basis_conditioning = std::numeric_limits<double>::quiet_NaN();
+  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+};
+
+template <int N>
+class SignFunctionCare {
+ public:
+  static constexpr int kTwoN = N == Eigen::Dynamic ? Eigen::Dynamic : 2 * N;
+  using MatN = Eigen::Matrix<double, N, N>;
+  using MatH = Eigen::Matrix<double, kTwoN, kTwoN>;
+  using Basis = Eigen::Matrix<double, kTwoN, N>;
+
+  /// Both roots of A^T X + X A - X S X + Q = 0. On failure the roots are unspecified.
+  SignCareReport solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options);
+  [[nodiscard]] const MatN& stabilizing() const { return stabilizing_; }
+  [[nodiscard]] const MatN& anti_stabilizing() const { return anti_stabilizing_; }
+
+ private:
+  bool iterate_sign(SignCareReport& report, const CareOptions& options);
+  double extract_root(double sign_of_root, MatN& X);
+  double relative_residual(const MatN& A, const MatN& S, const MatN& Q, const MatN& X);
+
+  MatH Z_, Z_next_, Z_square_;
+  Eigen::PartialPivLU<MatH> lu_;
+  Basis basis_, rhs_;
+  Eigen::HouseholderQR<Basis> qr_;
+  MatN stabilizing_, anti_stabilizing_, work_, residual_;
+};
+
+extern template class SignFunctionCare<Eigen::Dynamic>;
+extern template class SignFunctionCare<6>;
+
+}  // namespace qsddre::riccati
