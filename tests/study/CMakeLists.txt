@@ -1,4 +1,5 @@
 qsddre_add_test(test_riccati_accuracy_claims SOURCES test_riccati_accuracy_claims.cpp LIBS qsddre::experiments)
+qsddre_add_test(test_breakdown_theory SOURCES test_breakdown_theory.cpp LIBS qsddre::experiments)
 if(QSDDRE_BUILD_EXPERIMENTS)
   qsddre_add_test(test_study_outputs SOURCES test_study_outputs.cpp LIBS qsddre::experiments)
   target_compile_definitions(test_study_outputs PRIVATE

@@ -70,7 +70,14 @@ TEST(StudyOutputs, RiccatiAccuracyCoversEverySolver) {
   const Csv table = read_csv(out / "table.csv");
   expect_columns(table, {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite"});
   EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<-1, -1>().names()));
-  expect_columns(read_csv(out / "summary.csv"), {"solver", "problem", "max_accurate_horizon_s", "first_failure"});
+  expect_columns(read_csv(out / "summary.csv"), {"solver", "problem", "max_accurate_horizon_s", "first_failure",
+                                                 "first_failure_horizon_s", "predicted_breakdown_horizon_s",
+                                                 "predicted_mechanism", "prediction_brackets"});
+  // problems.csv: descriptions may hold quoted commas, so only its header is checked.
+  std::ifstream problems(out / "problems.csv");
+  std::string header;
+  std::getline(problems, header);
+  EXPECT_EQ(header, "problem,n,m,fastest_rate_per_s,slowest_rate_per_s,description");
   EXPECT_TRUE(fs::exists(out / "provenance.json"));
 }
 
