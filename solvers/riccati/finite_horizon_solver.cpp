@@ -74,8 +74,10 @@ constexpr double kResultSymmetryTolerance = 1e-8;
 // rounding in symmetrised products at the sizes used (n <= 48).
 constexpr double kPsdTolerance = 1e-10;
 
+}  // namespace
+
 template <int N, int M>
-bool validate(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
+bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
   auto fail = [&r](RiccatiStatus s, std::string msg) {
     r.status = s;
     r.message = std::move(msg);
@@ -118,6 +120,11 @@ bool validate(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>&
          check_psd(p.F, "F", RiccatiStatus::FNotSymmetricPsd);
 }
 
+template bool validate_problem(const DynamicProblem&, double, RiccatiResult<Eigen::Dynamic>&);
+template bool validate_problem(const SubsystemProblem&, double, RiccatiResult<6>&);
+
+namespace {
+
 template <int N>
 void check_result(RiccatiResult<N>& r) {
   if (!r.ok()) return;
@@ -147,7 +154,7 @@ typename FiniteHorizonRiccatiSolver<N, M>::Result FiniteHorizonRiccatiSolver<N, 
                                                                                           double horizon_s) {
   Result result;
   ++counters_.calls;
-  if (validate(problem, horizon_s, result)) {
+  if (validate_problem(problem, horizon_s, result)) {
     do_solve(problem, horizon_s, result);
     check_result(result);
   }
