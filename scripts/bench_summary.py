@@ -84,6 +84,12 @@ def cpu(entries, name):
     return None if e is None or e["error"] else e["cpu_us"]
 
 
+def failed(entries, name):
+    """The benchmark's solver returned a failure status (counter or label)."""
+    e = entries.get(name)
+    return e is not None and (e["counters"].get("failures", 0) > 0 or bool(e["label"]))
+
+
 def tau_label(tau):
     return f"{tau:g}"
 
@@ -122,13 +128,15 @@ def per_step_rows(entries):
             p, tau = size_fit(entries, solver, mode, [1.0, 0.1])
             tau = tau if tau is not None else 1.0
             t = tau_label(tau)
-            row = {"solver": solver, "mode": mode, "tau_s": t,
-                   "translation_us": cpu(entries, f"{solver}/translation/{mode}/tau:{t}"),
-                   "orientation_us": cpu(entries, f"{solver}/orientation/{mode}/tau:{t}")}
-            for n in SIZES:
-                row[f"n{n}_us"] = cpu(entries, f"{solver}/n:{n}/{mode}/tau:{t}")
+            names = {"translation": f"{solver}/translation/{mode}/tau:{t}",
+                     "orientation": f"{solver}/orientation/{mode}/tau:{t}"}
+            names.update({f"n{n}": f"{solver}/n:{n}/{mode}/tau:{t}" for n in SIZES})
+            row = {"solver": solver, "mode": mode, "tau_s": t}
+            row.update({f"{k}_us": cpu(entries, v) for k, v in names.items()})
             row["size_exponent"] = p
-            if any(v is not None for k, v in row.items() if k.endswith("_us")):
+            # Cells whose solve returned a failure status (time of a refusal, not of a K).
+            row["failed"] = " ".join(k for k, v in names.items() if failed(entries, v)) or "none"
+            if any(row[f"{k}_us"] is not None for k in names):
                 rows.append(row)
     return rows
 
@@ -159,7 +167,8 @@ def horizon_rows(entries):
     rows = []
     for solver in solvers_in(entries):
         for subsystem in ("translation", "orientation"):
-            ys = [cpu(entries, f"{solver}/{subsystem}/cold/tau:{tau_label(t)}") for t in HORIZONS]
+            names = [f"{solver}/{subsystem}/cold/tau:{tau_label(t)}" for t in HORIZONS]
+            ys = [cpu(entries, name) for name in names]
             if all(y is None for y in ys):
                 continue
             row = {"solver": solver, "subsystem": subsystem,
@@ -167,6 +176,8 @@ def horizon_rows(entries):
             for t, y in zip(HORIZONS, ys):
                 row[f"tau{tau_label(t)}_us"] = y
             row["horizon_exponent"] = fit_exponent(HORIZONS, ys)
+            row["failed"] = " ".join(f"tau{tau_label(t)}" for t, name in zip(HORIZONS, names)
+                                     if failed(entries, name)) or "none"
             rows.append(row)
     return rows
 
@@ -210,19 +221,20 @@ def main(argv):
         tables = [
             ("Per-step cost per solver and size (tau = 1 s; backward-* sizes at tau_s)", "per_step_cost.csv",
              per_step_rows(entries),
-             ["solver", "mode", "tau_s", "translation_us", "orientation_us"] + size_cols + ["size_exponent"]),
+             ["solver", "mode", "tau_s", "translation_us", "orientation_us"] + size_cols + ["size_exponent", "failed"]),
             ("SLICOT reference in the same binary (CARE: SB02MD, Lyapunov: SB03MD)", "slicot_reference.csv",
              slicot_rows(entries), ["kernel", "translation_us", "orientation_us"] + size_cols + ["size_exponent"]),
             ("Cost growth with the horizon (cold)", "horizon_growth.csv", horizon_rows(entries),
              ["solver", "subsystem", "grows_with_horizon"] + [f"tau{tau_label(t)}_us" for t in HORIZONS]
-             + ["horizon_exponent"]),
+             + ["horizon_exponent", "failed"]),
         ]
         for title, name, rows, columns in tables:
             print(f"## {title}\n")
             print(markdown(rows, columns))
             if csv_dir:
                 write_csv(csv_dir / name, rows, columns)
-        print("`size_exponent`: least-squares p of cpu time ~ n^p over n = 6, 12, 24, 48; "
+        print("`failed`: cells whose solve returned a failure status (the time of a refusal). "
+              "`size_exponent`: least-squares p of cpu time ~ n^p over n = 6, 12, 24, 48; "
               "`horizon_exponent`: q of time ~ tau^q over tau = 0.1 .. 100 s. "
               "`warm`: a new, slightly changed problem at every call with warm start on "
               "(orientation along a trajectory; random systems drifting smoothly).\n")

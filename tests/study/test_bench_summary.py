@@ -48,7 +48,9 @@ class Tables(unittest.TestCase):
             benchmarks += entry(f"slicot-sb02md/n:{n}", 250.0 * n ** 3)
         for tau in bench_summary.HORIZONS:
             benchmarks += entry(f"backward-rk4/translation/cold/tau:{tau:g}", 1e6 * tau)
-        benchmarks += entry("backward-rk4/n:6/cold/tau:0.1", 7.0)
+        for n in bench_summary.SIZES:  # the backward-* size sweep runs at tau = 0.1 s only
+            benchmarks += entry(f"backward-rk4/n:{n}/cold/tau:0.1", 7.0 * n ** 2)
+        benchmarks[-8]["failures"] = 1.0  # the median of n:6 reports a failure status
         self.entries = {}
         with tempfile.TemporaryDirectory() as d:
             path = pathlib.Path(d) / "bench_riccati_core.json"
@@ -62,8 +64,11 @@ class Tables(unittest.TestCase):
         rows = {r["solver"] + "/" + r["mode"]: r for r in bench_summary.per_step_rows(self.entries)}
         self.assertAlmostEqual(rows["closed-form/cold"]["size_exponent"], 3.0, places=12)
         self.assertAlmostEqual(rows["closed-form/cold"]["n48_us"], 1000.0 * 48 ** 3 / 1e3)
-        # one size only: no exponent, reported at the horizon measured
-        self.assertIsNone(rows["backward-rk4/cold"]["size_exponent"])
+        # sizes only at tau = 0.1 s: fitted and reported there
+        self.assertEqual(rows["backward-rk4/cold"]["tau_s"], "0.1")
+        self.assertAlmostEqual(rows["backward-rk4/cold"]["size_exponent"], 2.0, places=12)
+        self.assertEqual(rows["backward-rk4/cold"]["failed"], "n6")
+        self.assertEqual(rows["closed-form/cold"]["failed"], "none")
 
     def test_slicot_ratio(self):
         rows = {r["kernel"]: r for r in bench_summary.slicot_rows(self.entries)}
