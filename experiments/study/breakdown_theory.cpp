@@ -74,7 +74,10 @@ BreakdownPrediction predicted_breakdown(const std::string& solver, const riccati
     // Truncation: |R(-z) - e^{-z}| ~ z^5 / 120 per step, accumulated over the
     // ~1/z steps in which the fastest mode decays: ~ z^4 / 120 relative.
     if (std::pow(z, 4) / 120.0 > threshold) return {0.0, "rk4-truncation"};
-    return {static_cast<double>(options.max_integration_steps) * options.max_step_s, "work-limit"};
+    // The answer is integrated in two halves, each limited to
+    // max_integration_steps (backward_integration_solver.cpp; the step-doubling
+    // comparison run takes the same number of steps of 2h).
+    return {2.0 * static_cast<double>(options.max_integration_steps) * options.max_step_s, "work-limit"};
   }
   return {std::numeric_limits<double>::quiet_NaN(), "n/a"};
 }

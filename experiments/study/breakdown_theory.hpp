@@ -33,7 +33,8 @@
 //   at K_ss^+ has eigenvalues lambda_i(Acl) + lambda_j(Acl)): unstable from
 //   the start when z exceeds RK4's real stability limit 2.785, inaccurate
 //   from the start when its truncation error ~ z^4 / 120 exceeds eps;
-//   otherwise it stops at its work limit, tau = max_integration_steps h.
+//   otherwise it stops at its work limit, tau = 2 max_integration_steps h
+//   (the answer is integrated in two halves, each limited).
 // backward-cvode (adaptive: work not predicted) and steady-state (not a
 //   finite-horizon solver): no prediction (NaN).
 //

@@ -90,7 +90,7 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
     if (it == index.end()) {
       it = index.emplace(key, out.size()).first;
       out.push_back({row.solver, row.problem, 0.0, "none", std::numeric_limits<double>::infinity(), std::nan(""), 0,
-                     std::nan(""), "n/a", "n/a"});
+                     std::nan(""), "n/a", "n/a", std::nan(""), std::nan("")});
       still_accurate[it->second] = true;
     }
     AccuracySummary& s = out[it->second];
@@ -132,6 +132,10 @@ void add_breakdown_predictions(std::vector<AccuracySummary>& summary, const std:
     if (!std::isnan(p.horizon_s))
       s.prediction_brackets =
           s.max_accurate_horizon_s <= p.horizon_s && p.horizon_s <= s.first_failure_horizon_s ? "yes" : "no";
+    if (s.max_accurate_horizon_s > 0.0 && std::isfinite(s.first_failure_horizon_s)) {
+      s.measured_breakdown_horizon_s = std::sqrt(s.max_accurate_horizon_s * s.first_failure_horizon_s);
+      s.prediction_ratio = p.horizon_s / s.measured_breakdown_horizon_s;
+    }
   }
 }
 
@@ -157,12 +161,14 @@ Table accuracy_table(const std::vector<AccuracyRow>& rows) {
 
 Table accuracy_summary_table(const std::vector<AccuracySummary>& summary) {
   Table t({"solver", "problem", "max_accurate_horizon_s", "first_failure", "accurate_from_s", "silent_failures",
-           "first_failure_horizon_s", "predicted_breakdown_horizon_s", "predicted_mechanism", "prediction_brackets"});
+           "first_failure_horizon_s", "predicted_breakdown_horizon_s", "predicted_mechanism", "prediction_brackets",
+           "measured_breakdown_horizon_s", "prediction_ratio"});
   for (const auto& s : summary)
     t.add_row({s.solver, s.problem, Table::number(s.max_accurate_horizon_s, 4), s.first_failure,
                Table::number(s.accurate_from_s, 4), std::to_string(s.silent_failures),
                Table::number(s.first_failure_horizon_s, 4), Table::number(s.predicted_breakdown_horizon_s, 3),
-               s.predicted_mechanism, s.prediction_brackets});
+               s.predicted_mechanism, s.prediction_brackets, Table::number(s.measured_breakdown_horizon_s, 3),
+               Table::number(s.prediction_ratio, 3)});
   return t;
 }
 

@@ -52,6 +52,12 @@ struct AccuracySummary {
   /// (the prediction falls in the grid step where the breakdown was
   /// measured), "no" otherwise, "n/a" without a prediction.
   std::string prediction_brackets = "n/a";
+  /// The measured breakdown as one number: the geometric middle of the grid
+  /// step sqrt(max_accurate * first_failure) (NaN if either is 0 or inf), and
+  /// predicted / measured (within the grid step's factor sqrt(10^(1/3)) of 1
+  /// when the prediction brackets).
+  double measured_breakdown_horizon_s = std::numeric_limits<double>::quiet_NaN();
+  double prediction_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The registered name of the infinite-horizon baseline.

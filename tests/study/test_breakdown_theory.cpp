@@ -64,10 +64,10 @@ TEST(BreakdownTheory, SolversWithoutBreakdownOrPrediction) {
   EXPECT_TRUE(std::isinf(qe::predicted_breakdown("lyapunov-negative", p, rates, options).horizon_s));
   EXPECT_TRUE(std::isnan(qe::predicted_breakdown("steady-state", p, rates, options).horizon_s));
   EXPECT_TRUE(std::isnan(qe::predicted_breakdown("backward-cvode", p, rates, options).horizon_s));
-  // 2e5 steps of 1e-4 s (study_solver_options) = 20 s of horizon.
+  // Two halves of 2e5 steps of 1e-4 s each (study_solver_options) = 40 s of horizon.
   const auto rk4 = qe::predicted_breakdown("backward-rk4", p, rates, options);
   EXPECT_EQ(rk4.mechanism, "work-limit");
-  EXPECT_DOUBLE_EQ(rk4.horizon_s, 20.0);
+  EXPECT_DOUBLE_EQ(rk4.horizon_s, 40.0);
   // stiff: z = 2 * 1000 * 1e-4 = 0.2, z^4 / 120 = 1.3e-5 > 1e-8.
   const auto stiff = qe::stiff_problem().problem;
   EXPECT_EQ(qe::predicted_breakdown("backward-rk4", stiff, qe::hamiltonian_rates(stiff), options).mechanism,
