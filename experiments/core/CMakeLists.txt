@@ -23,6 +23,7 @@ target_sources(qsddre_experiments PRIVATE
   closed_loop_runner.cpp
   experiment_cli.cpp
   flight.cpp
+  json_node.cpp
   experiment_output.cpp
   matrix_file.cpp
   metrics.cpp

@@ -15,6 +15,7 @@ std::string_view to_string(RunStatus status) {
     case RunStatus::EulerSingularity: return "euler-singularity";
     case RunStatus::GroundCrash: return "ground-crash";
     case RunStatus::EnvelopeExit: return "envelope-exit";
+    case RunStatus::SolverFailureLimit: return "solver-failure-limit";
   }
   return "unknown";
 }
@@ -130,6 +131,12 @@ RunResult ClosedLoopRunner::run(const Eigen::VectorXd& initial_state, const cont
       os << "controller '" << controller_.name() << "' returned thrust " << command.thrust_n << " N, torque ["
          << command.torque_nm.transpose() << "] N m at t = " << t_s << " s";
       result.message = os.str();
+      break;
+    }
+    if (const std::string_view limit = controller_.solver_failure_limit_message(); !limit.empty()) {
+      result.status = RunStatus::SolverFailureLimit;
+      result.message = "controller '" + std::string(controller_.name()) + "': " + std::string(limit) + " (at t = " +
+                       std::to_string(t_s) + " s)";
       break;
     }
     const quadrotor::SaturationFlags flags = plant_.saturate(command);

@@ -9,7 +9,8 @@
 //   1. check x: finite, representable (Euler singularity), inside the
 //      envelope -- otherwise stop with a status; rows logged so far are kept
 //      and no row holds the rejected state;
-//   2. command = controller(t, x, reference); non-finite -> stop;
+//   2. command = controller(t, x, reference); non-finite -> stop; the
+//      controller reporting its solver failure limit -> stop;
 //   3. clip to the plant's actuator limits (when enabled), count;
 //   4. log [t_s, state, command, diagnostics, saturation flags] every
 //      log-interval steps and at the final time;
@@ -38,6 +39,7 @@ enum class RunStatus {
   EulerSingularity,   ///< the Euler plant reached |cos(pitch)| below its threshold
   GroundCrash,        ///< z fell below the ground plane
   EnvelopeExit,       ///< position radius, speed or body rate beyond its bound
+  SolverFailureLimit, ///< the controller's solver failed beyond its limit (Controller::solver_failure_limit_message)
 };
 [[nodiscard]] std::string_view to_string(RunStatus status);
 

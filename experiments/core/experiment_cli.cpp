@@ -35,6 +35,8 @@ std::string joined(const std::vector<std::string>& v) {
 
 }  // namespace
 
+std::string registered_plugins_help() { return registered_plugins(); }
+
 void apply_overrides(const ExperimentOptions& o, Scenario& s) {
   if (!o.solver.empty()) s.controller.translation_solver = s.controller.orientation_solver = o.solver;
   if (!o.translation_solver.empty()) s.controller.translation_solver = o.translation_solver;

@@ -64,6 +64,9 @@ using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, c
 int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run,
                         std::ostream& out, std::ostream& err);
 
+/// The --help footer listing the registered solvers, integrators and controllers.
+[[nodiscard]] std::string registered_plugins_help();
+
 /// Applies --solver / --translation-solver / --orientation-solver /
 /// --integrator / --controller to a scenario and re-validates the names
 /// (ScenarioError on an unknown one).

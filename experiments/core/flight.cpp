@@ -16,9 +16,15 @@ namespace {
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
-std::unique_ptr<quadrotor::QuadrotorPlant> make_plant(control::PlantKind kind, const Scenario& s) {
-  if (kind == control::PlantKind::Quaternion) return std::make_unique<quadrotor::QuaternionPlant>(s.controller.plant);
-  return std::make_unique<quadrotor::EulerPlant>(s.controller.plant);
+std::unique_ptr<quadrotor::QuadrotorPlant> make_plant(control::PlantKind kind, const Scenario& s,
+                                                      const FlightConditions& c) {
+  const quadrotor::QuadrotorParameters& parameters = c.plant_parameters ? *c.plant_parameters : s.controller.plant;
+  std::unique_ptr<quadrotor::QuadrotorPlant> plant;
+  if (kind == control::PlantKind::Quaternion)
+    plant = std::make_unique<quadrotor::QuaternionPlant>(parameters, c.actuator_limits);
+  else
+    plant = std::make_unique<quadrotor::EulerPlant>(parameters, c.actuator_limits);
+  return c.wrap_plant ? c.wrap_plant(std::move(plant)) : std::move(plant);
 }
 
 Eigen::VectorXd initial_state(const quadrotor::QuadrotorPlant& plant, const InitialState& init) {
@@ -44,10 +50,14 @@ ClosedLoopOptions closed_loop_options(const Scenario& s) {
   return o;
 }
 
-FlightOutcome fly(const Scenario& s, const std::string& controller_name) {
-  auto controller = control::controller_registry().create(controller_name, s.controller);
-  auto plant = make_plant(controller->plant_kind(), s);
-  ClosedLoopRunner runner(*plant, *controller, closed_loop_options(s));
+FlightOutcome fly(const Scenario& s, const std::string& controller_name, const FlightConditions& conditions) {
+  std::unique_ptr<control::Controller> controller = control::controller_registry().create(controller_name, s.controller);
+  const control::Controller* core = controller.get();  // counters are read from the unwrapped controller
+  if (conditions.wrap_controller) controller = conditions.wrap_controller(std::move(controller));
+  auto plant = make_plant(controller->plant_kind(), s, conditions);
+  ClosedLoopOptions options = closed_loop_options(s);
+  options.envelope = conditions.envelope;
+  ClosedLoopRunner runner(*plant, *controller, options);
   const Eigen::VectorXd x0 = initial_state(*plant, s.initial);
 
   const auto start = std::chrono::steady_clock::now();
@@ -62,11 +72,12 @@ FlightOutcome fly(const Scenario& s, const std::string& controller_name) {
   out.stop_time_s = run.final_time_s;
   out.wall_time_s = std::chrono::duration<double>(stop - start).count();
   out.counters = run.counters;
-  if (const auto* sddre = dynamic_cast<const control::SddreController*>(controller.get())) {
+  if (const auto* sddre = dynamic_cast<const control::SddreController*>(core)) {
     const auto& c = sddre->counters();
     out.solver_failures = c.translation_failures + c.orientation_failures;
     out.solver_warm_starts = c.translation_warm_starts + c.orientation_warm_starts;
     out.solver_fallbacks = c.translation_fallbacks + c.orientation_fallbacks;
+    out.longest_solver_failure_streak = c.longest_failure_streak;
     out.last_solver_failure = sddre->last_failure_message();
   }
 

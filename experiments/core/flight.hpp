@@ -12,6 +12,9 @@
 // body_z_{x,y,z} (body axes in world frame, for attitude markers), input_norm
 // (||[T_B, tau_B]||, the integrand of the energy).
 
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "experiments/core/closed_loop_runner.hpp"
@@ -32,14 +35,30 @@ struct FlightOutcome {
   long solver_failures = 0;  ///< Riccati failures of both subsystems (SDDRE controllers; 0 otherwise)
   long solver_warm_starts = 0;
   long solver_fallbacks = 0;
+  long longest_solver_failure_streak = 0;  ///< consecutive failed steps of one subsystem
   std::string last_solver_failure;
   TimeSeries series;         ///< runner log plus the derived columns
   RunCounters counters;
 };
 
+/// What a flight may change around its scenario (Monte Carlo campaigns);
+/// the defaults fly the scenario as written.
+struct FlightConditions {
+  /// The flown plant's parameters; empty = the scenario's, which are also the
+  /// controller's model. Set to fly a controller whose model is off.
+  std::optional<quadrotor::QuadrotorParameters> plant_parameters;
+  quadrotor::ActuatorLimits actuator_limits;  ///< disabled by default
+  FlightEnvelope envelope;
+  /// Replace the plant / the controller by a wrapper around it (a wind
+  /// force, sensor noise); identity when empty.
+  std::function<std::unique_ptr<quadrotor::QuadrotorPlant>(std::unique_ptr<quadrotor::QuadrotorPlant>)> wrap_plant;
+  std::function<std::unique_ptr<control::Controller>(std::unique_ptr<control::Controller>)> wrap_controller;
+};
+
 /// Throws std::invalid_argument / UnknownNameError for unusable input
 /// (validated scenarios do not).
-[[nodiscard]] FlightOutcome fly(const Scenario& scenario, const std::string& controller_name);
+[[nodiscard]] FlightOutcome fly(const Scenario& scenario, const std::string& controller_name,
+                                const FlightConditions& conditions = {});
 
 /// The closed-loop options of a scenario (rates, tf, integrator, max step).
 [[nodiscard]] ClosedLoopOptions closed_loop_options(const Scenario& scenario);

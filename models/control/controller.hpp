@@ -42,6 +42,10 @@ class Controller {
                                  const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) = 0;
   /// Forgets per-run state (warm starts, held gains, counters).
   virtual void reset() {}
+  /// Non-empty once the controller's solver has failed beyond its limit
+  /// (SDDRE: max_consecutive_solver_failures); the closed-loop runner then
+  /// ends the run with status solver-failure-limit and this message.
+  [[nodiscard]] virtual std::string_view solver_failure_limit_message() const { return {}; }
 };
 
 }  // namespace qsddre::control

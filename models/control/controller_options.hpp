@@ -7,6 +7,7 @@
 // one; the SDDRE weights always come from the scenario file.
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "models/quadrotor/parameters.hpp"
@@ -78,6 +79,9 @@ struct ControllerOptions {
   riccati::RiccatiSolverOptions solver_options;
   quadrotor::SdcOptions sdc;  ///< the Section 6 factorisation variants (papers/nekoo2022/choices.md)
   SolverFailurePolicy failure_policy = SolverFailurePolicy::KeepLastGain;
+  /// A subsystem whose solver fails more consecutive control steps than this
+  /// ends the run (RunStatus::SolverFailureLimit); the default never does.
+  long max_consecutive_solver_failures = std::numeric_limits<long>::max();
   QuaternionErrorConvention quaternion_error = QuaternionErrorConvention::PaperNegated;
   PdGains pd;
   SmcGains smc;

@@ -23,10 +23,15 @@ Eigen::Matrix3d checked_inverse(const Eigen::Matrix3d& r, const char* what) {
 
 /// Records a solve in the counters; returns whether K may be used.
 bool accept(const riccati::SubsystemRiccatiSolver::Result& result, long& failures, long& warm_starts,
-            long& fallbacks) {
+            long& fallbacks, long& streak, long& longest_streak) {
   if (result.diagnostics.warm_started) ++warm_starts;
   if (result.diagnostics.fell_back) ++fallbacks;
-  if (!result.ok()) ++failures;
+  if (!result.ok()) {
+    ++failures;
+    longest_streak = std::max(longest_streak, ++streak);
+  } else {
+    streak = 0;
+  }
   return result.ok();
 }
 
@@ -70,6 +75,7 @@ void SddreController::reset() {
   orientation_gain_matrix_ = options_.orientation.terminal_weight;
   counters_ = {};
   last_failure_.clear();
+  failure_limit_message_.clear();
 }
 
 std::vector<std::string> SddreController::diagnostic_names() const {
@@ -102,7 +108,8 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
   translation_problem_.A = translation.state_matrix;
   translation_problem_.B = translation.input_matrix;
   const auto kt = translation_solver_->solve(translation_problem_, horizon_s);
-  if (accept(kt, counters_.translation_failures, counters_.translation_warm_starts, counters_.translation_fallbacks))
+  if (accept(kt, counters_.translation_failures, counters_.translation_warm_starts, counters_.translation_fallbacks,
+             counters_.translation_failure_streak, counters_.longest_failure_streak))
     translation_gain_matrix_ = kt.K;
   else
     last_failure_ = "translation at t = " + std::to_string(t_s) + " s: " + kt.message;
@@ -131,12 +138,26 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
   orientation_problem_.A = orientation.state_matrix;
   orientation_problem_.B = orientation.input_matrix;
   const auto ko = orientation_solver_->solve(orientation_problem_, horizon_s);
-  if (accept(ko, counters_.orientation_failures, counters_.orientation_warm_starts, counters_.orientation_fallbacks))
+  if (accept(ko, counters_.orientation_failures, counters_.orientation_warm_starts, counters_.orientation_fallbacks,
+             counters_.orientation_failure_streak, counters_.longest_failure_streak))
     orientation_gain_matrix_ = ko.K;
   else
     last_failure_ = "orientation at t = " + std::to_string(t_s) + " s: " + ko.message;
   Vector6d orientation_error;
   orientation_error << quaternion_error_vector(options_.quaternion_error, q_des, q), x.segment<3>(qs::kBodyRate);
+
+  const long limit = options_.max_consecutive_solver_failures;
+  if (failure_limit_message_.empty() &&
+      (counters_.translation_failure_streak > limit || counters_.orientation_failure_streak > limit)) {
+    const bool translation = counters_.translation_failure_streak > limit;
+    failure_limit_message_ = std::string(translation ? "translation" : "orientation") + " solver '" +
+                             std::string(translation ? translation_solver_->name() : orientation_solver_->name()) +
+                             "' failed " +
+                             std::to_string(translation ? counters_.translation_failure_streak
+                                                        : counters_.orientation_failure_streak) +
+                             " consecutive control steps (limit " + std::to_string(limit) +
+                             "); last failure: " + last_failure_;
+  }
 
   ControlCommand command;
   command.thrust_n = setpoint.thrust_n;

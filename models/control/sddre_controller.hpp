@@ -21,6 +21,10 @@
 // solver keeps the last good K of that subsystem (K = F before the first
 // success), is counted, and is logged in the diagnostics; the message of the
 // last failure is kept. The command is never NaN from a failed solve.
+// Consecutive failures are counted per subsystem (a success resets the
+// streak); a streak longer than options.max_consecutive_solver_failures sets
+// solver_failure_limit_message() and the runner ends the run with status
+// solver-failure-limit.
 // Solver objects are created once, in the constructor; compute() does not
 // allocate (a failure message is copied only when a failure happens).
 
@@ -41,6 +45,9 @@ struct SddreCounters {
   long orientation_warm_starts = 0;
   long translation_fallbacks = 0;
   long orientation_fallbacks = 0;
+  long translation_failure_streak = 0;  ///< consecutive failed steps, now
+  long orientation_failure_streak = 0;
+  long longest_failure_streak = 0;      ///< over the run, either subsystem
 };
 
 class SddreController final : public Controller {
@@ -55,6 +62,7 @@ class SddreController final : public Controller {
   ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
                          Eigen::Ref<Eigen::VectorXd> diagnostics) override;
   void reset() override;
+  [[nodiscard]] std::string_view solver_failure_limit_message() const override { return failure_limit_message_; }
 
   [[nodiscard]] const SddreCounters& counters() const { return counters_; }
   [[nodiscard]] const std::string& last_failure_message() const { return last_failure_; }
@@ -74,6 +82,7 @@ class SddreController final : public Controller {
   Matrix6d orientation_gain_matrix_;  ///< last good K_o
   SddreCounters counters_;
   std::string last_failure_;
+  std::string failure_limit_message_;  ///< set once, when a streak passes the limit
 };
 
 }  // namespace qsddre::control

@@ -6,6 +6,7 @@ target_sources(qsddre_solvers PRIVATE
   care_sign.cpp
   care_root_tracker.cpp
   closed_form_solver.cpp
+  fault_injection_solver.cpp
   finite_horizon_solver.cpp
   lyapunov.cpp
   matrix_exponential.cpp

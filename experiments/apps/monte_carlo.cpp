@@ -1,0 +1,220 @@
+// monte_carlo: Monte Carlo campaigns (issue 7). A campaign file (default
+// experiments/campaigns/standard.json) is a scenario plus distributions of
+// initial state, model mismatch, gusts and sensor noise; every case is flown
+// by every controller of the campaign, in parallel, and each finished run is
+// appended to OUT/runs.csv at once. At the end: the per-controller table
+// (stdout, table.md, table.csv), histograms, campaign.json, provenance.json.
+//
+//   monte_carlo [--campaign FILE] [--runs N] [--threads N] [--shard K/N]
+//               [--resume] [--replay INDEX] [--quick] [--tf S] [--out DIR]
+//   monte_carlo merge [--out DIR] PART...   (PART: a shard's output dir)
+//
+// Exit codes: 0 done, 1 the run failed, 2 bad input (nothing written).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "experiments/campaign/campaign.hpp"
+#include "experiments/campaign/campaign_executor.hpp"
+#include "experiments/campaign/campaign_journal.hpp"
+#include "experiments/campaign/campaign_summary.hpp"
+#include "experiments/core/experiment_output.hpp"
+#include "experiments/core/output_files.hpp"
+
+namespace qe = qsddre::experiments;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  fs::path campaign_file = qe::builtin_campaign_directory() / "standard.json";
+  fs::path out_dir = "results/monte_carlo";
+  qe::CampaignOverrides overrides;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::string shard_text;
+  qe::Shard shard;
+  bool resume = false;
+  long replay = -1;
+  bool no_plots = false;
+  double progress_interval_s = 5.0;
+  std::vector<fs::path> parts;  ///< merge
+};
+
+/// Bad input: exit code 2, nothing written.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+qe::Shard parse_shard(const std::string& text) {
+  long k = 0, n = 0;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%ld %c %ld %c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 ||
+      k >= n)
+    throw BadInput("--shard: \"" + text + "\" is not K/N with 0 <= K < N");
+  return {k, n};
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(path.string() + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void finish(const qe::Campaign& campaign, std::vector<qe::RunRecord> records, const Options& o,
+            const std::vector<std::string>& command_line) {
+  qe::sort_records(campaign, records);
+  const qe::ExperimentOutput output = qe::campaign_output(campaign, records);
+  std::cout << output.table.markdown();
+  for (const auto& note : output.notes) std::cout << "\n" << note << "\n";
+  qe::write_experiment_output(o.out_dir, output, {"monte_carlo", command_line, campaign.seed}, !o.no_plots, std::cerr);
+  std::cerr << "monte_carlo: results in " << o.out_dir.string() << "/\n";
+}
+
+int replay(const qe::Campaign& campaign, const Options& o) {
+  if (o.replay >= campaign.runs)
+    throw BadInput("--replay: case " + std::to_string(o.replay) + " is outside [0, " + std::to_string(campaign.runs) + ")");
+  const fs::path dir = o.out_dir / ("replay_" + std::to_string(o.replay));
+  std::string lines = qe::run_csv_header() + "\n";
+  std::vector<std::pair<std::string, std::string>> series;
+  for (std::size_t k = 0; k < campaign.controllers.size(); ++k) {
+    qe::FlightOutcome flight;
+    const qe::RunRecord r = qe::fly_case(campaign, o.replay, k, &flight);
+    lines += qe::format_run(r) + "\n";
+    std::string file = "series_" + r.controller + ".csv";
+    std::replace(file.begin(), file.end(), '/', '_');
+    series.emplace_back(file, flight.series.to_csv());
+    if (!flight.message.empty()) std::cerr << "monte_carlo: " << r.controller << ": " << flight.message << "\n";
+  }
+  std::cout << lines;
+  qe::write_file_atomically(dir / "runs.csv", lines);
+  qe::write_file_atomically(dir / "campaign.json", campaign.resolved_json);
+  for (const auto& [file, text] : series) qe::write_file_atomically(dir / file, text);
+  std::cerr << "monte_carlo: case " << o.replay << " in " << dir.string() << "/\n";
+  return 0;
+}
+
+int run(const qe::Campaign& campaign, const Options& o, const std::vector<std::string>& command_line) {
+  const fs::path runs_file = o.out_dir / "runs.csv";
+  const fs::path campaign_file = o.out_dir / "campaign.json";
+  if (o.resume && fs::exists(campaign_file) && read_text(campaign_file) != campaign.resolved_json)
+    throw BadInput("--resume: " + campaign_file.string() +
+                   " is another campaign than this one (seed, runs, scenario or distributions differ)");
+  std::vector<qe::RunRecord> records;
+  {
+    if (o.resume && fs::exists(runs_file)) {  // validated before anything is written
+      for (const auto& r : qe::read_resumable_runs(runs_file)) {
+        if (r.case_index < 0 || r.case_index >= campaign.runs || r.case_index % o.shard.count != o.shard.index)
+          throw BadInput("--resume: " + runs_file.string() + " holds case " + std::to_string(r.case_index) +
+                         ", which is not in shard " + std::to_string(o.shard.index) + "/" +
+                         std::to_string(o.shard.count) + " of " + std::to_string(campaign.runs) + " runs");
+      }
+    }
+    fs::create_directories(o.out_dir);
+    qe::write_file_atomically(campaign_file, campaign.resolved_json);
+    qe::RunJournal journal(runs_file, o.resume);
+    if (journal.dropped_truncated_line())
+      std::cerr << "monte_carlo: --resume: dropped a truncated last line of " << runs_file.string() << "\n";
+    records = journal.resumed();
+    const std::vector<qe::WorkItem> items = qe::shard_items(campaign, o.shard, records);
+    std::cerr << "monte_carlo: campaign " << campaign.name << " seed " << campaign.seed << ", " << campaign.runs
+              << " cases x " << campaign.controllers.size() << " controllers; shard " << o.shard.index << "/"
+              << o.shard.count << ": " << items.size() << " runs to fly (" << records.size() << " resumed) on "
+              << o.threads << " threads\n";
+    const qe::ProgressOptions progress{&std::cerr, isatty(fileno(stderr)) == 1, o.progress_interval_s};
+    std::vector<qe::RunRecord> flown = qe::execute_campaign(campaign, items, o.threads, journal, progress);
+    records.insert(records.end(), flown.begin(), flown.end());
+  }
+  finish(campaign, std::move(records), o, command_line);
+  return 0;
+}
+
+int merge(const Options& o, const std::vector<std::string>& command_line) {
+  std::string resolved;
+  std::vector<qe::RunRecord> records;
+  fs::path first;
+  for (const auto& part : o.parts) {
+    const fs::path dir = fs::is_directory(part) ? part : part.parent_path();
+    const fs::path runs = fs::is_directory(part) ? part / "runs.csv" : part;
+    const std::string text = read_text(dir / "campaign.json");
+    if (resolved.empty()) resolved = text, first = dir;
+    else if (text != resolved)
+      throw BadInput("merge: " + (dir / "campaign.json").string() + " is another campaign than " +
+                     (first / "campaign.json").string());
+    const std::vector<qe::RunRecord> part_records = qe::read_runs_file(runs);
+    records.insert(records.end(), part_records.begin(), part_records.end());
+  }
+  const qe::Campaign campaign = qe::parse_campaign(resolved, (first / "campaign.json").string(), first);
+  const std::size_t expected = static_cast<std::size_t>(campaign.runs) * campaign.controllers.size();
+  if (records.size() != expected)
+    std::cerr << "monte_carlo: merge: warning: " << records.size() << " of " << expected
+              << " runs present (a shard missing or unfinished?)\n";
+  qe::sort_records(campaign, records);
+  fs::create_directories(o.out_dir);
+  finish(campaign, std::move(records), o, command_line);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app("Monte Carlo campaigns: success rate, final error, energy, peak tilt and solver failures per "
+               "controller over sampled initial states, model mismatch, gusts and sensor noise",
+               "monte_carlo");
+  app.add_option("--campaign", o.campaign_file, "campaign JSON file")->capture_default_str();
+  app.add_option("--out", o.out_dir, "output directory")->capture_default_str();
+  app.add_option("--runs", o.overrides.runs, "number of cases (default: the campaign's)")->check(CLI::PositiveNumber);
+  app.add_option("--tf", o.overrides.tf_s, "final time, s (default: the scenario's)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "worker threads")->capture_default_str()->check(CLI::Range(1u, 4096u));
+  app.add_option("--shard", o.shard_text, "K/N: fly cases K, K+N, K+2N, ... (merge the parts with `merge`)");
+  app.add_flag("--resume", o.resume, "continue OUT/runs.csv: skip the runs it holds");
+  app.add_option("--replay", o.replay, "fly case INDEX alone, print its rows, write OUT/replay_INDEX/")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--quick", o.overrides.quick, "250 Hz control, 50 Hz log (CI)");
+  app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
+  app.add_option("--progress-interval", o.progress_interval_s, "seconds between progress lines (not a terminal)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  CLI::App* merge_command = app.add_subcommand("merge", "combine shard outputs into the campaign's result");
+  merge_command->add_option("parts", o.parts, "shard output directories (or their runs.csv)")->required()->check(CLI::ExistingPath);
+  merge_command->add_option("--out", o.out_dir, "output directory")->capture_default_str();
+  merge_command->add_flag("--no-plots", o.no_plots, "do not run gnuplot");
+  app.footer("A campaign names its controllers and SDDRE solvers in its keys \"controllers\" and \"sddre_solvers\""
+             " (experiments/campaigns/README.md).\n" +
+             qe::registered_plugins_help());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "monte_carlo: " << e.what() << "\n(run with --help for the options)\n";
+    return 2;
+  }
+  const std::vector<std::string> command_line(argv, argv + argc);
+  qe::Campaign campaign;
+  try {
+    if (merge_command->parsed()) return merge(o, command_line);
+    if (!o.shard_text.empty()) o.shard = parse_shard(o.shard_text);
+    if (o.replay >= 0 && (o.resume || !o.shard_text.empty())) throw BadInput("--replay runs one case: no --resume, no --shard");
+    campaign = qe::load_campaign(o.campaign_file, o.overrides);
+    if (o.replay >= 0) return replay(campaign, o);
+    return run(campaign, o, command_line);
+  } catch (const BadInput& e) {
+    std::cerr << "monte_carlo: " << e.what() << "\n";
+    return 2;
+  } catch (const qe::ScenarioError& e) {
+    std::cerr << "monte_carlo: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "monte_carlo: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}
