@@ -129,6 +129,8 @@ void add_breakdown_predictions(std::vector<AccuracySummary>& summary, const std:
     const BreakdownPrediction p = predicted_breakdown(s.solver, it->second.first->problem, it->second.second, options);
     s.predicted_breakdown_horizon_s = p.horizon_s;
     s.predicted_mechanism = p.mechanism;
+    // A solver the study did not run (status skipped) has no measured breakdown.
+    if (s.first_failure.rfind("skipped", 0) == 0) continue;
     if (!std::isnan(p.horizon_s))
       s.prediction_brackets =
           s.max_accurate_horizon_s <= p.horizon_s && p.horizon_s <= s.first_failure_horizon_s ? "yes" : "no";
