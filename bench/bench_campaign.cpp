@@ -6,6 +6,7 @@
 // list on 2 threads. Target: 10 000 runs in < 10 min, i.e. >= 16.7 runs/s.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 #include <unistd.h>
 
@@ -27,6 +28,7 @@ void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) 
   for (long i = 0; i < cases; ++i)
     for (std::size_t k = 0; k < c.controllers.size(); ++k) items.push_back({i, k});
   long runs = 0, successes = 0, failures = 0;
+  const std::clock_t cpu_start = std::clock();  // process CPU time, all threads (Linux)
   for (auto _ : state) {
     qe::RunJournal journal(journal_path, false);
     const auto records = qe::execute_campaign(c, items, threads, journal, {});
@@ -35,6 +37,12 @@ void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) 
   }
   std::filesystem::remove(journal_path);
   state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+  // CPU seconds of all threads per run: on a shared, loaded machine the
+  // wall-clock rate understates what the cores give when free; 2 / cpu_s_per_run
+  // is the rate two free cores would reach if the runs scale (they share nothing).
+  const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  state.counters["cpu_s_per_run"] = cpu_s / static_cast<double>(std::max(1L, runs));
+  state.counters["runs_per_s_2_free_cores"] = 2.0 * static_cast<double>(runs) / cpu_s;
   state.counters["success_rate"] = static_cast<double>(successes) / static_cast<double>(std::max(1L, runs));
   state.counters["solver_failures"] = static_cast<double>(failures);
 }
