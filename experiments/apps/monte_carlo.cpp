@@ -7,6 +7,7 @@
 //
 //   monte_carlo [--campaign FILE] [--runs N] [--threads N] [--shard K/N]
 //               [--resume] [--replay INDEX] [--quick] [--tf S] [--out DIR]
+//               [--controller sddre/<solver> | sdre | pd | smc]...
 //   monte_carlo merge [--out DIR] PART...   (PART: a shard's output dir)
 //
 // Exit codes: 0 done, 1 the run failed, 2 bad input (nothing written).
@@ -178,6 +179,8 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", o.resume, "continue OUT/runs.csv: skip the runs it holds");
   app.add_option("--replay", o.replay, "fly case INDEX alone, print its rows, write OUT/replay_INDEX/")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--controller", o.overrides.controllers,
+                 "fly only this controller (repeatable): sddre/<solver>, sddre, sdre, pd, smc");
   app.add_flag("--quick", o.overrides.quick, "250 Hz control, 50 Hz log (CI)");
   app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
   app.add_option("--progress-interval", o.progress_interval_s, "seconds between progress lines (not a terminal)")

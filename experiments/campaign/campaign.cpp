@@ -1,5 +1,6 @@
 #include "experiments/campaign/campaign.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <fstream>
 #include <set>
@@ -103,6 +104,35 @@ void read_distributions(const JsonNode& top, Campaign& c) {
   d.noise_body_rate_rad_per_s = noise.non_negative("body_rate_rad_per_s");
 }
 
+/// Rewrites "controllers" / "sddre_solvers" to fly only the given labels.
+void select_controllers(json& root, const std::vector<std::string>& labels) {
+  const auto& controllers = control::controller_registry();
+  const auto& solvers = riccati::riccati_solver_registry<6, 3>();
+  json names = json::array();
+  json sddre_solvers = json::array();
+  bool all_sddre_solvers = false;
+  for (const auto& label : labels) {
+    const bool sddre = label == "sddre" || label.rfind("sddre/", 0) == 0;
+    if (sddre && std::find(names.begin(), names.end(), "sddre") == names.end()) names.push_back("sddre");
+    if (label == "sddre") {
+      all_sddre_solvers = true;
+    } else if (sddre) {
+      const std::string solver = label.substr(6);
+      if (!solvers.contains(solver))
+        throw ScenarioError("--controller " + label + ": unknown riccati solver \"" + solver +
+                            "\"; valid choices: " + solvers.joined_names());
+      sddre_solvers.push_back(solver);
+    } else if (!controllers.contains(label)) {
+      throw ScenarioError("--controller: unknown controller \"" + label + "\"; valid choices: " +
+                          controllers.joined_names() + " (sddre as sddre/<solver> for one solver)");
+    } else {
+      names.push_back(label);
+    }
+  }
+  root["controllers"] = names;
+  if (!all_sddre_solvers && !sddre_solvers.empty()) root["sddre_solvers"] = sddre_solvers;
+}
+
 }  // namespace
 
 Campaign parse_campaign(std::string_view json_text, std::string_view source, const std::filesystem::path& directory,
@@ -121,6 +151,7 @@ Campaign parse_campaign(std::string_view json_text, std::string_view source, con
     if (overrides.tf_s > 0.0 && scenario.is_object()) scenario["tf_s"] = overrides.tf_s;
     root["scenario"] = std::move(scenario);
     if (overrides.runs > 0) root["runs"] = overrides.runs;
+    if (!overrides.controllers.empty()) select_controllers(root, overrides.controllers);
   }
   const JsonNode top(root, "", source, "campaign");
   Campaign c;

@@ -18,7 +18,7 @@ namespace {
 constexpr long kSamples = 20000;
 
 Campaign standard(long runs, double tf_s = 0.0) {
-  return load_campaign(builtin_campaign_directory() / "standard.json", {runs, true, tf_s});
+  return load_campaign(builtin_campaign_directory() / "standard.json", {runs, true, tf_s, {}});
 }
 
 // n samples: a mean of a quantity with standard deviation sd has standard

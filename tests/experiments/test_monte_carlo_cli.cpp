@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,21 @@ TEST_F(MonteCarloCli, FullRunHasEveryRunAndDoesNotDependOnTheThreadCount) {
   ASSERT_EQ(run(kCampaign + " --threads 1 --out " + path("one_thread")), 0) << err_;
   EXPECT_EQ(file("one_thread", "runs.csv"), file("full", "runs.csv"));
   EXPECT_EQ(file("one_thread", "table.csv"), file("full", "table.csv"));
+}
+
+TEST_F(MonteCarloCli, SelectedControllersFlyTheSameRunsAsInTheFullCampaign) {
+  ASSERT_EQ(run(kCampaign + " --controller pd --controller sddre/lyapunov-negative --out " + path("selected")), 0)
+      << err_;
+  std::vector<std::string> want;
+  for (const auto& row : lines(file("full", "runs.csv")))
+    if (row.find(",pd,") != std::string::npos || row.find(",sddre/lyapunov-negative,") != std::string::npos)
+      want.push_back(row);
+  std::vector<std::string> got = lines(file("selected", "runs.csv"));
+  ASSERT_FALSE(got.empty());
+  got.erase(got.begin());  // header
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(got, want);  // a run depends on (campaign, case, controller) only
 }
 
 TEST_F(MonteCarloCli, ReplayPrintsExactlyTheCaseRowsOfTheFullCampaign) {
@@ -157,6 +173,8 @@ TEST_F(MonteCarloCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
   }
   for (const auto& [arguments, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--controller lqr", "--controller: unknown controller \"lqr\""},
+           {"--controller sddre/no-such-solver", "unknown riccati solver \"no-such-solver\""},
            {"--shard 2/2", "--shard"}, {"--shard 1", "--shard"}, {"--threads 0", "--threads"},
            {"--replay 6", "--replay: case 6 is outside [0, 6)"}, {"--runs -3", "--runs"}, {"--no-such-flag", "no-such-flag"}}) {
     SCOPED_TRACE(arguments);
