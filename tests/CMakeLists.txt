@@ -28,3 +28,14 @@ add_test(NAME consumer_package
     -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
+
+# Every class of bad input, run against the experiment binaries: exit 2, a
+# message naming the problem, nothing written; tests/BAD_INPUT.md must be the
+# table this run produces (tests/bad_input/bad_input_table.py --write regenerates it).
+find_package(Python3 COMPONENTS Interpreter)
+if(QSDDRE_BUILD_EXPERIMENTS AND Python3_Interpreter_FOUND)
+  add_test(NAME bad_input_table
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input_table.py
+      --bin $<TARGET_FILE_DIR:regulation> --check ${CMAKE_CURRENT_SOURCE_DIR}/BAD_INPUT.md)
+  set_tests_properties(bad_input_table PROPERTIES TIMEOUT 600)
+endif()

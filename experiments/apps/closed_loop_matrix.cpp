@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/study/closed_loop_matrix.hpp"
 #include "solvers/ode/integrator.hpp"
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
   app.add_option("--gain-samples", options.gain_samples, "states sampled along each trajectory for the gain check")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.footer("Solvers: " + solvers.joined_names() + "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "closed_loop_matrix", out_dir, std::cout, std::cerr))
+    return *exit_code;
   try {
     std::vector<qe::MatrixRow> rows;
     for (const char* name : {"regulation", "cobra"}) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/scenario.hpp"
 #include "experiments/study/integrator_study.hpp"
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_flag("--quick", quick, "fewer settings and shorter flights, used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "integrator_study", out_dir, std::cout, std::cerr))
+    return *exit_code;
   try {
     std::vector<std::string> notes;
     const auto cases = flight_cases(quick);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
 #include "experiments/study/riccati_accuracy.hpp"
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "smaller grid (1 horizon per decade, fewer problems), used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer("Registered finite-horizon Riccati solvers:\n  " + registry.joined_names("\n  "));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "riccati_accuracy", out_dir, std::cout, std::cerr))
+    return *exit_code;
   if (solvers.empty()) solvers = registry.names();
 
   const auto horizons = qe::log_horizon_grid(quick ? 1 : 3);

@@ -11,18 +11,28 @@
 // unusable input (missing or malformed file, wrong shapes, non-finite or
 // indefinite weights, unknown solver, missing --horizon, bad options).
 // Choices: F defaults to zeros (the cost has no terminal term); --horizon is
-// required except for steady-state (whose K does not depend on it);
-// --root selects the CARE root, which needs the CARE solver
-// (solvers/riccati/care.hpp) wired in here: until then it is an error (2).
+// required except for steady-state (whose K does not depend on it).
+// --root selects a root of the CARE A^T X + X A - X B R^-1 B^T X + Q = 0
+// (paper Eq. 16): with --solver steady-state and no --F the tool is a plain
+// CARE solver (issue 3), and the anti-stabilising root (negative
+// semidefinite, so outside the finite-horizon solvers' PSD contract) is
+// computed by the ordered Schur method of solvers/riccati/care.hpp.
+// Every flag and file is checked before any solve (issue 7): a bad one names
+// the flag or the file (and its line or shape) and exits 2, writing nothing.
 #include <CLI/CLI.hpp>
 
+#include <Eigen/Cholesky>
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <string>
 
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/matrix_file.hpp"
 #include "experiments/core/output_files.hpp"
+#include "solvers/riccati/care.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
 
 namespace {
@@ -32,7 +42,7 @@ namespace ex = qsddre::experiments;
 
 constexpr int kSuccess = 0;
 constexpr int kNumericalFailure = 1;
-constexpr int kUnusableInput = 2;
+constexpr int kUnusableInput = ex::kExitBadInput;
 
 // Statuses that describe the input rather than the numerics.
 bool is_input_status(rc::RiccatiStatus s) {
@@ -54,84 +64,147 @@ void print_diagnostics(const rc::RiccatiDiagnostics& d) {
   std::fprintf(stderr, "iterations: %d\nrhs_evaluations: %ld\n", d.iterations, d.rhs_evaluations);
 }
 
+struct MatrixPaths {
+  std::string A, B, Q, R, F;
+};
+
+/// Throws MatrixFileError naming the file when `m` is not rows x cols.
+void require_shape(const Eigen::MatrixXd& m, const std::string& path, const char* name, Eigen::Index rows,
+                   Eigen::Index cols, const std::string& why) {
+  if (m.rows() == rows && m.cols() == cols) return;
+  throw ex::MatrixFileError(path + ": " + name + " is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
+                            ", must be " + std::to_string(rows) + "x" + std::to_string(cols) + " (" + why + ")");
+}
+
+/// Reads every file and checks the shapes against A (n x n) and B (n x m).
+rc::DynamicProblem read_problem(const MatrixPaths& paths) {
+  rc::DynamicProblem p;
+  p.A = ex::read_matrix_file(paths.A);
+  const Eigen::Index n = p.A.rows();
+  require_shape(p.A, paths.A, "A", n, n, "A is the n x n state matrix");
+  p.B = ex::read_matrix_file(paths.B);
+  const std::string n_text = "n = " + std::to_string(n) + " from " + paths.A;
+  if (p.B.rows() != n) require_shape(p.B, paths.B, "B", n, p.B.cols(), "B is n x m, " + n_text);
+  const Eigen::Index m = p.B.cols();
+  p.Q = ex::read_matrix_file(paths.Q);
+  require_shape(p.Q, paths.Q, "Q", n, n, "Q is n x n, " + n_text);
+  p.R = ex::read_matrix_file(paths.R);
+  require_shape(p.R, paths.R, "R", m, m, "R is m x m, m = " + std::to_string(m) + " from " + paths.B);
+  if (paths.F.empty()) {
+    p.F = Eigen::MatrixXd::Zero(n, n);
+  } else {
+    p.F = ex::read_matrix_file(paths.F);
+    require_shape(p.F, paths.F, "F", n, n, "F is n x n, " + n_text);
+  }
+  return p;
+}
+
+/// --root: the requested CARE root by the ordered Schur method.
+int solve_care(const rc::DynamicProblem& p, rc::RootSign root, Eigen::MatrixXd& X) {
+  const Eigen::MatrixXd S = p.B * p.R.llt().solve(p.B.transpose());  // S = B R^-1 B^T, R > 0 checked
+  rc::CareOptions options;
+  options.root = root;
+  rc::CareSolver care(p.A.rows());
+  X.resize(p.A.rows(), p.A.rows());
+  const rc::CareReport report = care.solve_schur(p.A, S, p.Q, options, X);
+  std::fprintf(stderr, "solver: care-schur (%s root)\nstatus: %s\n",
+               root == rc::RootSign::Stabilizing ? "stabilizing" : "anti-stabilizing",
+               std::string(rc::to_string(report.status)).c_str());
+  if (!report.message.empty()) std::fprintf(stderr, "message: %s\n", report.message.c_str());
+  rc::RiccatiDiagnostics d;
+  d.relative_residual = d.care_relative_residual = report.relative_residual;
+  d.rcond_u11 = report.rcond_u11;
+  d.closed_loop_spectral_abscissa = report.closed_loop_spectral_abscissa;
+  print_diagnostics(d);
+  if (!report.ok()) return is_input_status(report.status) ? kUnusableInput : kNumericalFailure;
+  if (!X.allFinite()) {
+    std::fprintf(stderr, "message: the CARE root has a non-finite entry\n");
+    return kNumericalFailure;
+  }
+  return kSuccess;
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "riccati_solve: %s\n", message.c_str());
+  return kUnusableInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   auto& registry = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
   CLI::App app{"Solves the differential Riccati equation -dK/dt = Q + K A + A^T K - K B R^-1 B^T K, K(tf) = F "
-               "(paper Eq. 15) for K(tf - horizon). Matrices are plain text (numpy.savetxt / Octave save -ascii). "
-               "Exit 0 success, 1 numerical failure, 2 unusable input."};
-  std::string solver_name, a_path, b_path, q_path, r_path, f_path, out_path, root;
+               "(paper Eq. 15) for K(tf - horizon); with --solver steady-state, no --F and --root, the CARE "
+               "(Eq. 16). Matrices are plain text (numpy.savetxt / Octave save -ascii). "
+               "Exit 0 success, 1 numerical failure, 2 unusable input.", "riccati_solve"};
+  MatrixPaths paths;
+  std::string solver_name, out_path, root;
   std::optional<double> horizon_s;
   app.add_option("--solver", solver_name, "registered solver: " + registry.joined_names())->required();
-  app.add_option("--A", a_path, "state matrix A (n x n)")->required();
-  app.add_option("--B", b_path, "input matrix B (n x m)")->required();
-  app.add_option("--Q", q_path, "state weight Q (n x n, symmetric PSD)")->required();
-  app.add_option("--R", r_path, "input weight R (m x m, symmetric PD)")->required();
-  app.add_option("--F", f_path, "terminal weight F = K(tf) (n x n, symmetric PSD; default zeros)");
+  app.add_option("--A", paths.A, "state matrix A (n x n)")->required();
+  app.add_option("--B", paths.B, "input matrix B (n x m)")->required();
+  app.add_option("--Q", paths.Q, "state weight Q (n x n, symmetric PSD)")->required();
+  app.add_option("--R", paths.R, "input weight R (m x m, symmetric PD)")->required();
+  app.add_option("--F", paths.F, "terminal weight F = K(tf) (n x n, symmetric PSD; default zeros)");
   app.add_option("--horizon", horizon_s, "tf - t in seconds (required except for steady-state)");
   app.add_option("--out", out_path, "write K here (atomically) instead of stdout");
-  app.add_option("--root", root, "CARE root: stabilizing|anti-stabilizing")
+  app.add_option("--root", root, "CARE root (with --solver steady-state, no --F): stabilizing|anti-stabilizing")
       ->check(CLI::IsMember({"stabilizing", "anti-stabilizing"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kUnusableInput;
-  }
+  if (const auto exit_code = ex::parse_command_line(app, argc, argv, "riccati_solve", std::cout, std::cerr))
+    return *exit_code;
 
+  // Flags first, then the files: nothing is solved or written before all pass.
   std::unique_ptr<rc::DynamicRiccatiSolver> solver;
   try {
     solver = registry.create(solver_name);
   } catch (const qsddre::UnknownNameError& e) {
-    std::fprintf(stderr, "riccati_solve: %s\n", e.what());
-    return kUnusableInput;
+    return fail(std::string("--solver: ") + e.what());
   }
-  if (!root.empty()) {
-    std::fprintf(stderr,
-                 "riccati_solve: --root %s needs the CARE solver (solvers/riccati/care.hpp), which this build does "
-                 "not provide yet\n",
-                 root.c_str());
-    return kUnusableInput;
+  if (!root.empty() && (solver_name != "steady-state" || !paths.F.empty()))
+    return fail("--root " + root + " selects a root of the CARE: it needs --solver steady-state and no --F");
+  if (!horizon_s && solver_name != "steady-state")
+    return fail("--horizon is required for the finite-horizon solver '" + solver_name + "'");
+  if (horizon_s) {
+    if (const auto problem = ex::check_number("--horizon", *horizon_s, 0.0, std::numeric_limits<double>::infinity());
+        !problem.empty())
+      return fail(problem);
   }
-  if (!horizon_s && solver_name != "steady-state") {
-    std::fprintf(stderr, "riccati_solve: --horizon is required for the finite-horizon solver '%s'\n",
-                 solver_name.c_str());
-    return kUnusableInput;
+  if (!out_path.empty()) {
+    if (const auto problem = ex::check_output_file(out_path); !problem.empty()) return fail(problem);
   }
-
   rc::DynamicProblem problem;
   try {
-    problem.A = ex::read_matrix_file(a_path);
-    problem.B = ex::read_matrix_file(b_path);
-    problem.Q = ex::read_matrix_file(q_path);
-    problem.R = ex::read_matrix_file(r_path);
-    problem.F = f_path.empty() ? Eigen::MatrixXd::Zero(problem.A.rows(), problem.A.rows())
-                               : ex::read_matrix_file(f_path);
+    problem = read_problem(paths);
   } catch (const ex::MatrixFileError& e) {
-    std::fprintf(stderr, "riccati_solve: %s\n", e.what());
-    return kUnusableInput;
+    return fail(e.what());
+  }
+  rc::RiccatiResult<Eigen::Dynamic> checked;
+  if (!rc::validate_problem(problem, horizon_s.value_or(0.0), checked))
+    return fail(std::string(rc::to_string(checked.status)) + ": " + checked.message);
+
+  Eigen::MatrixXd K;
+  if (!root.empty()) {
+    const int code = solve_care(problem, root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing, K);
+    if (code != kSuccess) return code;
+  } else {
+    const auto result = solver->solve(problem, horizon_s.value_or(0.0));
+    std::fprintf(stderr, "solver: %s\nstatus: %s\n", std::string(solver->name()).c_str(),
+                 std::string(rc::to_string(result.status)).c_str());
+    if (!result.message.empty()) std::fprintf(stderr, "message: %s\n", result.message.c_str());
+    print_diagnostics(result.diagnostics);
+    if (!result.ok()) return is_input_status(result.status) ? kUnusableInput : kNumericalFailure;
+    K = result.K;
   }
 
-  const auto result = solver->solve(problem, horizon_s.value_or(0.0));
-  std::fprintf(stderr, "solver: %s\nstatus: %s\n", std::string(solver->name()).c_str(),
-               std::string(rc::to_string(result.status)).c_str());
-  if (!result.message.empty()) std::fprintf(stderr, "message: %s\n", result.message.c_str());
-  print_diagnostics(result.diagnostics);
-  if (!result.ok()) return is_input_status(result.status) ? kUnusableInput : kNumericalFailure;
-
-  const std::string text = ex::format_matrix(result.K);
+  const std::string text = ex::format_matrix(K);
   if (out_path.empty()) {
     std::fputs(text.c_str(), stdout);
-  } else {
-    try {
-      ex::write_file_atomically(out_path, text);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "riccati_solve: %s\n", e.what());
-      return kUnusableInput;
-    }
+    return kSuccess;
+  }
+  try {
+    ex::write_file_atomically(out_path, text);
+  } catch (const std::exception& e) {
+    return fail(e.what());
   }
   return kSuccess;
 }

@@ -21,6 +21,7 @@ set_source_files_properties(scenario.cpp TARGET_DIRECTORY qsddre_experiments PRO
 
 target_sources(qsddre_experiments PRIVATE
   closed_loop_runner.cpp
+  command_line.cpp
   experiment_cli.cpp
   flight.cpp
   json_node.cpp

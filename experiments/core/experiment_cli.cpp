@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/ode/integrator.hpp"
@@ -33,11 +34,25 @@ std::string joined(const std::vector<std::string>& v) {
   return out;
 }
 
+/// An unknown name given on the command line names the flag (not the scenario key).
+template <class RegistryT>
+void check_flag(std::string_view flag, const std::string& name, const RegistryT& registry) {
+  if (!name.empty() && !registry.contains(name))
+    throw ScenarioError(std::string(flag) + ": unknown " + registry.kind() + " \"" + name +
+                        "\"; valid choices: " + registry.joined_names());
+}
+
 }  // namespace
 
 std::string registered_plugins_help() { return registered_plugins(); }
 
 void apply_overrides(const ExperimentOptions& o, Scenario& s) {
+  const auto& solvers = riccati::riccati_solver_registry<6, 3>();
+  check_flag("--solver", o.solver, solvers);
+  check_flag("--translation-solver", o.translation_solver, solvers);
+  check_flag("--orientation-solver", o.orientation_solver, solvers);
+  check_flag("--integrator", o.integrator, ode::integrator_registry());
+  for (const auto& c : o.controllers) check_flag("--controller", c, control::controller_registry());
   if (!o.solver.empty()) s.controller.translation_solver = s.controller.orientation_solver = o.solver;
   if (!o.translation_solver.empty()) s.controller.translation_solver = o.translation_solver;
   if (!o.orientation_solver.empty()) s.controller.orientation_solver = o.orientation_solver;
@@ -65,15 +80,8 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
   app.add_flag("--quick", options.quick, "cheaper variant (used in CI)");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer(registered_plugins());
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    out << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    err << spec.name << ": " << e.what() << "\n(run with --help for the options)\n";
-    return 2;
-  }
+  if (const auto exit_code = parse_experiment_command_line(app, argc, argv, spec.name, options.out_dir, out, err))
+    return *exit_code;
   options.plots = !no_plots;
 
   Scenario scenario;
@@ -83,7 +91,7 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
     if (options.quick && spec.make_quick) spec.make_quick(scenario);
   } catch (const ScenarioError& e) {
     err << spec.name << ": " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
 
   err << spec.name << ": scenario=" << options.scenario_file.string() << " out=" << options.out_dir.string()

@@ -47,6 +47,8 @@ Eigen::MatrixXd parse_matrix_text(std::string_view text, const std::string& sour
         fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") is not a number");
       if (errno == ERANGE && (value == HUGE_VAL || value == -HUGE_VAL))
         fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") overflows a double");
+      if (!std::isfinite(value))  // "nan", "inf": strtod reads them, no matrix input may hold them
+        fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") is not finite");
       values.push_back(value);
       ++entries;
       i = j;

@@ -19,7 +19,8 @@ class MatrixFileError : public std::runtime_error {
 };
 
 /// Parses text; source_name prefixes every error message (usually the path).
-/// Throws MatrixFileError for ragged rows, tokens that are not numbers, or no
+/// Throws MatrixFileError for ragged rows, tokens that are not numbers,
+/// non-finite entries (nan, inf, a literal beyond the double range), or no
 /// numbers at all.
 [[nodiscard]] Eigen::MatrixXd parse_matrix_text(std::string_view text, const std::string& source_name);
 

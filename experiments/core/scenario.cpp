@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "models/control/controller_registry.hpp"
+#include "solvers/common/format.hpp"
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
 
@@ -27,6 +28,31 @@ control::SubsystemWeights read_weights(const JsonNode& n) {
   w.input_weight = n.positive_vector<3>("R_diag").asDiagonal();     // R must be positive definite
   w.terminal_weight = diagonal6(n.non_negative_vector<6>("F_diag"));
   return w;
+}
+
+// Work bounds, checked before a flight starts: the runner takes
+// round(tf_s * control_rate_hz) control steps (at least one; 1e8 is days of
+// flight at 1 kHz and the most a long step counter is trusted with here), and
+// the integrator at most ceil(control period / integrator_max_step_s) steps
+// per control step (1e6 = far finer than any integrator needs; beyond it the
+// run would stop with too-much-work after doing part of the work).
+constexpr double kMaxControlSteps = 1e8;
+constexpr double kMaxIntegratorStepsPerControlStep = 1e6;
+
+void check_step_counts(const Scenario& s, std::string_view source) {
+  const auto fail = [&](const char* path, const std::string& problem) {
+    throw ScenarioError("scenario " + std::string(source) + ": " + path + ": " + problem);
+  };
+  const double control_steps = s.final_time_s * s.control_rate_hz;
+  if (!(control_steps >= 0.5 && control_steps <= kMaxControlSteps))
+    fail("/tf_s", "tf_s * control_rate_hz = " + format_number(control_steps) + " control steps (tf_s = " +
+                      format_number(s.final_time_s) + ", control_rate_hz = " + format_number(s.control_rate_hz) +
+                      "), must be in [1, " + format_number(kMaxControlSteps) + "]");
+  const double substeps = 1.0 / s.control_rate_hz / s.integrator_max_step_s;
+  if (!(substeps <= kMaxIntegratorStepsPerControlStep))
+    fail("/integrator_max_step_s", "must be >= 1e-6 control periods, got " + format_number(s.integrator_max_step_s) +
+                                       " s (" + format_number(substeps) + " integrator steps per control step at " +
+                                       format_number(s.control_rate_hz) + " Hz)");
 }
 
 }  // namespace
@@ -70,6 +96,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     top.fail("/log_rate_hz", "must not exceed control_rate_hz (" + std::to_string(s.control_rate_hz) + ")");
   s.integrator = top.string("integrator");
   s.integrator_max_step_s = top.positive("integrator_max_step_s");
+  check_step_counts(s, source);
   s.controllers = top.strings("controllers");
 
   const JsonNode sddre = top.object("sddre");

@@ -67,6 +67,15 @@ TEST(MatrixFile, NonNumbersNameTheFileLineAndToken) {
   EXPECT_NE(error_of("1e999\n").find("overflows"), std::string::npos);
 }
 
+TEST(MatrixFile, NonFiniteEntriesNameTheFileLineAndToken) {
+  // strtod reads these spellings; a matrix input may not hold them.
+  for (const char* token : {"nan", "NaN", "-inf", "Infinity", "-nan(0x1)"}) {
+    const auto e = error_of(std::string("1 2\n3 ") + token + "\n");
+    EXPECT_NE(e.find("m.txt:2:"), std::string::npos) << e;
+    EXPECT_NE(e.find(std::string("'") + token + "' (entry 2) is not finite"), std::string::npos) << e;
+  }
+}
+
 TEST(MatrixFile, EmptyAndMissingFilesAreErrors) {
   EXPECT_NE(error_of("# only a comment\n\n").find("no numbers"), std::string::npos);
   try {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "experiments/core/matrix_file.hpp"
 
@@ -108,7 +109,7 @@ TEST_F(RiccatiSolveCli, UnusableInputExitsTwoWithAReason) {
 
   write("f22.txt", "1 0\n0 1\n");
   EXPECT_EQ(run(solver + scalar_inputs() + " --F " + path("f22.txt")), 2);
-  EXPECT_NE(err_.find("dimension mismatch"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("f22.txt: F is 2x2, must be 1x1"), std::string::npos) << err_;
 
   write("r_neg.txt", "-1\n");
   EXPECT_EQ(run(solver + "--A " + path("a.txt") + " --B " + path("b.txt") + " --Q " + path("q.txt") + " --R " +
@@ -125,7 +126,44 @@ TEST_F(RiccatiSolveCli, UnusableInputExitsTwoWithAReason) {
   EXPECT_EQ(run(solver + scalar_inputs() + " --root sideways"), 2);
   EXPECT_EQ(run("--solver backward-rk4 --horizon 1"), 2);  // --A missing
   EXPECT_EQ(run("--solver state-transition-stepped --horizon -1 " + scalar_inputs()), 2);
-  EXPECT_NE(err_.find("negative"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--horizon: must be a finite number >= 0, got -1"), std::string::npos) << err_;
+  EXPECT_EQ(run("--solver state-transition-stepped --horizon nan " + scalar_inputs()), 2);
+  EXPECT_NE(err_.find("--horizon: must be a finite number >= 0, got nan"), std::string::npos) << err_;
+}
+
+// Scalar CARE 2 a x - (b^2 / r) x^2 + q = 0: x = (a +- sqrt(a^2 + q b^2 / r)) r / b^2;
+// the + root makes a - (b^2 / r) x negative (stabilizing), the - root positive.
+TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
+  struct Case {
+    const char* a;
+    const char* q;
+    double stabilizing, anti_stabilizing;
+  };
+  const Case cases[] = {{"1", "1", 1 + std::sqrt(2.0), 1 - std::sqrt(2.0)},
+                        {"-2", "3", -2 + std::sqrt(7.0), -2 - std::sqrt(7.0)}};
+  for (const auto& c : cases) {
+    write("a.txt", std::string(c.a) + "\n");
+    write("q.txt", std::string(c.q) + "\n");
+    for (const auto& [root, exact] : {std::pair{"stabilizing", c.stabilizing}, std::pair{"anti-stabilizing", c.anti_stabilizing}}) {
+      ASSERT_EQ(run("--solver steady-state --root " + std::string(root) + " " + scalar_inputs()), 0) << err_;
+      const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
+      ASSERT_EQ(X.size(), 1);
+      // Ordered Schur form of a 2x2 Hamiltonian, well conditioned (|x| ~ 1): rounding only.
+      EXPECT_NEAR(X(0, 0), exact, 1e-13 * std::abs(exact)) << "a = " << c.a << ", root " << root;
+      EXPECT_NE(err_.find(std::string("care-schur (") + root + " root)"), std::string::npos) << err_;
+    }
+  }
+  // Without --root, steady-state is the stabilizing root through the finite-horizon interface.
+  ASSERT_EQ(run("--solver steady-state " + scalar_inputs()), 0) << err_;
+  EXPECT_NEAR(qsddre::experiments::parse_matrix_text(out_, "stdout")(0, 0), -2 + std::sqrt(7.0), 1e-13);
+}
+
+TEST_F(RiccatiSolveCli, RootNeedsSteadyStateWithoutF) {
+  EXPECT_EQ(run("--solver backward-rk4 --horizon 1 --root stabilizing " + scalar_inputs()), 2);
+  EXPECT_NE(err_.find("needs --solver steady-state and no --F"), std::string::npos) << err_;
+  EXPECT_EQ(run("--solver steady-state --root stabilizing --F " + path("f.txt") + " " + scalar_inputs()), 2);
+  EXPECT_NE(err_.find("needs --solver steady-state and no --F"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
 }
 
 }  // namespace

@@ -116,3 +116,18 @@ TEST(Scenario, UnknownKeyAndBadJsonAreRejected) {
 TEST(Scenario, UnreadableFileIsAScenarioError) {
   EXPECT_THROW((void)qe::load_scenario("/nonexistent/scenario.json"), qe::ScenarioError);
 }
+
+TEST(Scenario, WorkBoundsAreCheckedBeforeAnyFlight) {
+  // 1e9 s at 1 kHz: 1e12 control steps, past the 1e8 bound.
+  auto e = error_of(regulation_with("\"tf_s\": 10", "\"tf_s\": 1e9"));
+  EXPECT_NE(e.find("/tf_s: tf_s * control_rate_hz = 1e+12 control steps"), std::string::npos) << e;
+  // 1e-10 s at 1 kHz: not one control step.
+  e = error_of(regulation_with("\"tf_s\": 10", "\"tf_s\": 1e-10"));
+  EXPECT_NE(e.find("control steps"), std::string::npos) << e;
+  // 1 ms control period / 1e-12 s = 1e9 integrator steps per control step.
+  e = error_of(regulation_with("\"integrator_max_step_s\": 1e-3", "\"integrator_max_step_s\": 1e-12"));
+  EXPECT_NE(e.find("/integrator_max_step_s: must be >= 1e-6 control periods, got 1e-12"), std::string::npos) << e;
+  // The bounds themselves are accepted: 1e8 steps; 5e5 integrator steps per control step.
+  EXPECT_EQ(error_of(regulation_with("\"tf_s\": 10", "\"tf_s\": 1e5")), "");
+  EXPECT_EQ(error_of(regulation_with("\"integrator_max_step_s\": 1e-3", "\"integrator_max_step_s\": 2e-9")), "");
+}

@@ -1,0 +1,85 @@
+// See command_line.hpp.
+#include "experiments/core/command_line.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <system_error>
+#include <unistd.h>
+
+#include "solvers/common/format.hpp"
+
+namespace qsddre::experiments {
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std::string_view program,
+                                      std::ostream& out, std::ostream& err) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << program << ": " << e.what() << "\n(run with --help for the options)\n";
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> parse_experiment_command_line(CLI::App& app, int argc, char** argv, std::string_view program,
+                                                 const std::filesystem::path& out_dir, std::ostream& out,
+                                                 std::ostream& err) {
+  if (auto exit_code = parse_command_line(app, argc, argv, program, out, err)) return exit_code;
+  if (const std::string problem = check_output_directory(out_dir); !problem.empty()) {
+    err << program << ": " << problem << "\n";
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
+
+std::string check_number(std::string_view flag, double value, double min, double max) {
+  if (std::isfinite(value) && value >= min && value <= max) return {};
+  std::string range;
+  if (max == std::numeric_limits<double>::infinity())
+    range = ">= " + format_number(min);
+  else
+    range = "in [" + format_number(min) + ", " + format_number(max) + "]";
+  return std::string(flag) + ": must be a finite number " + range + ", got " + format_number(value);
+}
+
+namespace {
+
+bool writable(const std::filesystem::path& directory) { return ::access(directory.c_str(), W_OK | X_OK) == 0; }
+
+}  // namespace
+
+std::string check_output_directory(const std::filesystem::path& directory) {
+  const std::string flag = "--out " + directory.string() + ": ";
+  if (directory.empty()) return "--out: must not be empty";
+  std::error_code ec;
+  std::filesystem::path existing = std::filesystem::absolute(directory, ec);
+  if (ec) return flag + ec.message();
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, ec))
+    return flag + (existing == std::filesystem::absolute(directory) ? "exists and is not a directory"
+                                                                     : existing.string() + " is not a directory");
+  if (!writable(existing)) return flag + existing.string() + " is not writable";
+  return {};
+}
+
+std::string check_output_file(const std::filesystem::path& file) {
+  const std::string flag = "--out " + file.string() + ": ";
+  if (file.empty()) return "--out: must not be empty";
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return flag + "is a directory";
+  const std::filesystem::path parent = std::filesystem::absolute(file, ec).parent_path();
+  if (!std::filesystem::is_directory(parent, ec)) return flag + "directory " + parent.string() + " does not exist";
+  if (!writable(parent)) return flag + "directory " + parent.string() + " is not writable";
+  return {};
+}
+
+}  // namespace qsddre::experiments
