@@ -14,6 +14,7 @@ option(QSDDRE_WERROR "Treat compiler warnings in project code as errors (CI)" OF
 option(QSDDRE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(QSDDRE_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(QSDDRE_BUILD_EXPERIMENTS "Build the experiment binaries" ON)
+option(QSDDRE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(QSDDRE_SANITIZE "Built with ASan/UBSan (set by the sanitize preset): tests that replace the allocator are skipped" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -41,7 +42,9 @@ add_subdirectory(experiments)
 
 if(QSDDRE_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # includes tests/fuzz (replay of the fuzz regressions)
+elseif(QSDDRE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(QSDDRE_BUILD_BENCH)
   add_subdirectory(bench)

@@ -15,6 +15,7 @@ add_subdirectory(solvers)
 add_subdirectory(models)
 add_subdirectory(experiments)
 add_subdirectory(study)
+add_subdirectory(fuzz)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.
