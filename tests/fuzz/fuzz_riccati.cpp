@@ -12,8 +12,11 @@
 // Each solver solves the problem, then (same object: the warm-start and reuse
 // paths) the same problem at half the horizon, then A + d I.
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -81,6 +84,17 @@ riccati::RiccatiSolverOptions fuzz_options() {
   return o;
 }
 
+/// QSDDRE_FUZZ_SKIP_SOLVERS=a,b: solvers left out (to fuzz the others past a
+/// known finding that awaits its fix; see tests/fuzz/known/README.md).
+std::set<std::string> skipped_solvers() {
+  std::set<std::string> out;
+  const char* list = std::getenv("QSDDRE_FUZZ_SKIP_SOLVERS");
+  std::stringstream in(list ? list : "");
+  for (std::string name; std::getline(in, name, ',');)
+    if (!name.empty()) out.insert(name);
+  return out;
+}
+
 }  // namespace
 
 int fuzz_riccati(const std::uint8_t* data, std::size_t size) {
@@ -100,7 +114,9 @@ int fuzz_riccati(const std::uint8_t* data, std::size_t size) {
 
   static const riccati::RiccatiSolverOptions options = fuzz_options();
   auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  static const std::set<std::string> skipped = skipped_solvers();
   for (const auto& name : registry.names()) {
+    if (skipped.count(name) != 0) continue;
     const auto solver = registry.create(name, options);
     const std::string what = name + ": success status carries a finite n x n K";
     for (const auto& [p, tau] : {std::pair{&problem, horizon_s}, std::pair{&problem, 0.5 * horizon_s},
