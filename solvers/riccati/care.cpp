@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solvers/riccati/care_residual.hpp"
 #include "solvers/riccati/lapack.hpp"
 
 namespace qsddre::riccati {
@@ -50,13 +51,7 @@ void CareSolver::resize(Eigen::Index n) {
 double CareSolver::relative_residual(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                                      const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X) {
   resize(A.rows());
-  work_nn_.noalias() = S * X;
-  residual_ = Q;
-  residual_.noalias() += A.transpose() * X;
-  residual_.noalias() += X * A;
-  residual_.noalias() -= X * work_nn_;
-  const double denominator = std::max({X.norm(), Q.norm(), std::numeric_limits<double>::min()});
-  return residual_.norm() / denominator;
+  return care_relative_residual(A, S, Q, X, work_nn_, residual_);
 }
 
 CareReport CareSolver::finish(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,

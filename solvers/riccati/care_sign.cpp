@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solvers/common/format.hpp"
+#include "solvers/riccati/care_residual.hpp"
 
 namespace qsddre::riccati {
 
@@ -99,16 +100,6 @@ double SignFunctionCare<N>::extract_root(double s, MatN& X) {
 }
 
 template <int N>
-double SignFunctionCare<N>::relative_residual(const MatN& A, const MatN& S, const MatN& Q, const MatN& X) {
-  work_.noalias() = S * X;
-  residual_ = Q;
-  residual_.noalias() += A.transpose() * X;
-  residual_.noalias() += X * A;
-  residual_.noalias() -= X * work_;
-  return residual_.norm() / std::max({X.norm(), Q.norm(), std::numeric_limits<double>::min()});
-}
-
-template <int N>
 SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options) {
   const auto n = A.rows();
   Z_.resize(2 * n, 2 * n);
@@ -133,15 +124,15 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
                      format_number(report.basis_conditioning) + "): one of the two roots does not exist";
     return report;
   }
-  report.stabilizing_relative_residual = relative_residual(A, S, Q, stabilizing_);
-  report.anti_stabilizing_relative_residual = relative_residual(A, S, Q, anti_stabilizing_);
-  for (const double residual : {report.stabilizing_relative_residual, report.anti_stabilizing_relative_residual}) {
-    if (!(residual <= options.max_relative_residual)) {
+  const MatN* roots[] = {&stabilizing_, &anti_stabilizing_};
+  double* residuals[] = {&report.stabilizing_relative_residual, &report.anti_stabilizing_relative_residual};
+  for (int i = 0; i < 2; ++i) {
+    *residuals[i] = care_relative_residual(A, S, Q, *roots[i], work_, residual_);
+    if (report.ok() && !(*residuals[i] <= options.max_relative_residual)) {
       report.status = RiccatiStatus::InaccurateResult;
-      report.message = "sign-function CARE roots: relative residual " + format_number(residual) + " exceeds " +
+      report.message = "sign-function CARE roots: relative residual " + format_number(*residuals[i]) + " exceeds " +
                        format_number(options.max_relative_residual) + " (basis conditioning " +
                        format_number(report.basis_conditioning) + ")";
-      break;
     }
   }
   return report;

@@ -65,7 +65,6 @@ class SignFunctionCare {
  private:
   bool iterate_sign(SignCareReport& report, const CareOptions& options);
   double extract_root(double sign_of_root, MatN& X);
-  double relative_residual(const MatN& A, const MatN& S, const MatN& Q, const MatN& X);
 
   MatH Z_, Z_next_, Z_square_;
   Eigen::PartialPivLU<MatH> lu_;

@@ -54,6 +54,7 @@ bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
     LyapunovReport lyap = lyapunov_.factorize(work_);
     if (lyap.ok() && !have_e) {
       work2_ = -S_;
+      E_.resize(work2_.rows(), work2_.cols());  // dynamic size: E_ may never have been sized
       lyap = lyapunov_.solve_factored(work2_, E_);
     }
     if (!lyap.ok()) {

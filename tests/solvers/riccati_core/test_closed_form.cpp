@@ -233,3 +233,25 @@ TEST(SteadyState, ReturnsStabilizingRootIgnoringHorizonAndF) {
 }
 
 }  // namespace
+
+// Found by fuzz_riccati (tests/fuzz/regressions/riccati): x' = x with no
+// input and q = 1 has only the anti-stabilising root K_ss^- = -1/2 (the
+// stable invariant subspace of H is [0; 1]). The sign method therefore fails,
+// the Schur fall-back returns K_ss^- alone, and Eq. (22) goes to
+// Bartels–Stewart: E = 0 (S = 0). With S = 0 the DRE is linear,
+// dK/dtau = 2K + 1, so K(tau) = -1/2 + (F + 1/2) e^{2 tau}.
+TEST(ClosedForm, LyapunovRouteForEq22WhenOnlyOneRootExists) {
+  auto solver = make_dynamic("lyapunov-negative");
+  const MatrixXd one = MatrixXd::Identity(1, 1);
+  for (double F : {0.0, 2.0}) {
+    const rc::DynamicProblem p{one, MatrixXd::Zero(1, 1), one, one, F * one};
+    for (double tau : {0.0, 0.3, 1.0}) {
+      const auto r = solver->solve(p, tau);
+      ASSERT_TRUE(r.ok()) << "F = " << F << ", tau = " << tau << ": " << r.message;
+      const double expected = -0.5 + (F + 0.5) * std::exp(2.0 * tau);
+      // 1e-13: a handful of roundings in a 1 x 1 evaluation of Eq. (21).
+      EXPECT_NEAR(r.K(0, 0), expected, 1e-13 * std::abs(expected)) << "F = " << F << ", tau = " << tau;
+    }
+  }
+  EXPECT_GT(solver->counters().fallbacks, 0) << "the sign method cannot give both roots here";
+}
