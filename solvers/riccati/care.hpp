@@ -93,11 +93,6 @@ class CareSolver {
                                        const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
                                        Eigen::Ref<Matrix> X);
 
-  /// After a successful solve_schur without balancing: the closed loop
-  /// A - S X = U11 T11 U11^-1 with T11 quasi-upper-triangular (H U1 = U1 T11).
-  [[nodiscard]] auto schur_t11() const { return T_.topLeftCorner(n_, n_); }
-  [[nodiscard]] auto schur_u11() const { return U_.topLeftCorner(n_, n_); }
-
   /// ||A^T X + X A - X S X + Q||_F / ||X||_F (denominator floored at ||Q||_F, then DBL_MIN).
   double relative_residual(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                            const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X);

@@ -40,7 +40,6 @@ class CareRootTracker {
   /// The opposite root (anti-stabilising if root() is stabilising), when the
   /// last successful solve found it (sign method); otherwise nullptr.
   [[nodiscard]] const MatN* other_root() const { return have_other_ ? &other_ : nullptr; }
-  [[nodiscard]] CareSolver& care() { return care_; }
   void reset() { have_root_ = false; }
 
  private:
