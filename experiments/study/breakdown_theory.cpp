@@ -1,6 +1,5 @@
 #include "experiments/study/breakdown_theory.hpp"
 
-#include "solvers/riccati/state_transition_solver.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -63,10 +62,9 @@ BreakdownPrediction predicted_breakdown(const std::string& solver, const riccati
                     overflow_s);
   if (solver == "lyapunov-negative") return {kInfinity, "none"};
   if (solver == "state-transition-stepped") {
-    // dt = 1 / a_max unless set; more than kMaxSubintervals is NotConverged.
+    // dt = 1 / a_max unless set; more than max_subintervals is NotConverged.
     const double dt_s = options.subinterval_s > 0.0 ? options.subinterval_s : 1.0 / rates.fastest_per_s;
-    return {static_cast<double>(riccati::StateTransitionSolver<Eigen::Dynamic, Eigen::Dynamic>::kMaxSubintervals) * dt_s,
-            "subinterval-limit"};
+    return {static_cast<double>(options.max_subintervals) * dt_s, "subinterval-limit"};
   }
   if (solver == "backward-rk4") {
     const double z = 2.0 * rates.fastest_per_s * options.max_step_s;  // |h lambda| of the fastest DRE mode

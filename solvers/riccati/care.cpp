@@ -80,6 +80,14 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
   H_.bottomLeftCorner(n_, n_) = -Q;
   H_.bottomRightCorner(n_, n_) = -A.transpose();
   const double h_norm = H_.norm();
+  // LAPACK must not see Inf/NaN (dgebal stops the process on them): finite
+  // input can still overflow in S = B R^-1 B^T.
+  if (!H_.allFinite()) {
+    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.message = "the Hamiltonian [[A, -S], [-Q, -A^T]] is not finite (S = B R^-1 B^T overflowed: ||S||_F = " +
+                     format_number(S.norm()) + ")";
+    return report;
+  }
   T_ = H_;
   int ilo = 1;
   int ihi = n2;

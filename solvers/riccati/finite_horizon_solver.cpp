@@ -28,6 +28,7 @@ std::string_view to_string(RiccatiStatus status) {
     case RiccatiStatus::LossOfDefiniteness: return "loss-of-definiteness";
     case RiccatiStatus::InaccurateResult: return "inaccurate-result";
     case RiccatiStatus::SingularLyapunovOperator: return "singular-lyapunov-operator";
+    case RiccatiStatus::NonFiniteIntermediate: return "non-finite-intermediate";
   }
   return "unknown";
 }

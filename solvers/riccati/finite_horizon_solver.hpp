@@ -52,6 +52,7 @@ enum class RiccatiStatus {
   LossOfDefiniteness,        ///< result not positive semidefinite to tolerance
   InaccurateResult,          ///< own accuracy signal (residual, error estimate) too large
   SingularLyapunovOperator,  ///< A X + X A^T + C = 0 has no unique solution (lambda_i + lambda_j ~ 0)
+  NonFiniteIntermediate,     ///< a matrix formed from finite input (S = B R^-1 B^T, the Hamiltonian, Acl) overflowed
 };
 
 [[nodiscard]] std::string_view to_string(RiccatiStatus status);
@@ -120,6 +121,10 @@ struct RiccatiSolverOptions {
   double absolute_tolerance = 1e-13;
   // state-transition-stepped
   double subinterval_s = 0.0;          ///< 0 = chosen from the Hamiltonian's spectrum
+  /// state-transition-stepped: work limit per solve (sub-intervals, each a
+  /// 2n x 2n product and an n x n LU); a horizon that needs more is
+  /// NotConverged (too much work) instead of running on.
+  long max_subintervals = 10'000'000;
 };
 
 template <int N, int M>

@@ -40,6 +40,11 @@ void LyapunovSolver::resize(Eigen::Index n) {
 LyapunovReport LyapunovSolver::factorize(const Eigen::Ref<const Matrix>& A) {
   resize(A.rows());
   LyapunovReport report;
+  if (!A.allFinite()) {  // LAPACK must not see Inf/NaN
+    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.message = "the Lyapunov matrix is not finite (||A||_F = " + format_number(A.norm()) + ")";
+    return report;
+  }
   T_ = A;
   const int n = static_cast<int>(n_);
   const int lwork = static_cast<int>(work_.size());
@@ -80,6 +85,12 @@ LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Ma
 }
 
 LyapunovReport LyapunovSolver::solve_factored(const Eigen::Ref<const Matrix>& C, Eigen::Ref<Matrix> X) {
+  if (!C.allFinite()) {
+    LyapunovReport report;
+    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.message = "the Lyapunov right-hand side is not finite (||C||_F = " + format_number(C.norm()) + ")";
+    return report;
+  }
   work_matrix_.noalias() = C * V_;
   Y_.noalias() = V_.transpose() * work_matrix_;
   LyapunovReport report = solve_schur_coordinates(Y_, Y_);

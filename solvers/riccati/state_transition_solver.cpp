@@ -58,10 +58,10 @@ long StateTransitionSolver<N, M>::subinterval_count(double horizon_s, Result& re
     max_subinterval_s = abscissa > 0.0 ? 1.0 / abscissa : horizon_s;
   }
   const double count = std::ceil(horizon_s / max_subinterval_s);
-  if (!(count <= static_cast<double>(kMaxSubintervals))) {
+  if (!(count <= static_cast<double>(options_.max_subintervals))) {
     std::ostringstream os;
     os << name() << ": horizon_s = " << horizon_s << " needs " << count << " sub-intervals of at most "
-       << max_subinterval_s << " s, more than " << kMaxSubintervals;
+       << max_subinterval_s << " s, more than max_subintervals = " << options_.max_subintervals;
     result.status = RiccatiStatus::NotConverged;
     result.message = os.str();
     return 0;

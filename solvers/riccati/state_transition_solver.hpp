@@ -33,7 +33,9 @@
 // from the eigenvalues of Hf). The per-step estimates add up. Once K stops
 // changing (relative change <= max(8 u, 2 x the step's asymmetry), i.e.
 // within that step's rounding) the remaining sub-intervals would reproduce
-// it, so they are skipped.
+// it, so they are skipped. A horizon needing more than
+// options.max_subintervals sub-intervals is NotConverged (a work limit, like
+// backward-*'s max_integration_steps), before any stepping.
 //
 // For the fixed 6 x 3 size every workspace (12 x 12 Hamiltonian and its
 // exponential, eigen-solver, LU) is fixed-size: a call does not allocate.
@@ -61,9 +63,6 @@ class StateTransitionSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
   StateTransitionSolver(DavisonMaki variant, const RiccatiSolverOptions& options);
   [[nodiscard]] std::string_view name() const override;
-
-  /// Largest number of sub-intervals a call will step (a tinier dt is NotConverged).
-  static constexpr long kMaxSubintervals = 10'000'000;
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;

@@ -40,7 +40,10 @@ if(QSDDRE_BUILD_TESTS)
     add_test(NAME fuzz_replay_${target}
       COMMAND replay_fuzz_inputs ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
         ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-    set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 300)
+    # The closing line proves every input ran: a library that calls exit()
+    # (LAPACK's xerbla does) would otherwise end the replay early with status 0.
+    set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "every property held")
     # Findings in code being rewritten by its owner (known/README.md): kept
     # visible as a disabled test until fixed, then moved to regressions/.
     if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/known/${target})

@@ -255,3 +255,20 @@ TEST(ClosedForm, LyapunovRouteForEq22WhenOnlyOneRootExists) {
   }
   EXPECT_GT(solver->counters().fallbacks, 0) << "the sign method cannot give both roots here";
 }
+
+TEST(ClosedForm, OverflowingInputWeightIsAStatusForEveryCareMethod) {
+  // Finite input whose S = B R^-1 B^T overflows (b = 1e200, r = 1: S = 1e400):
+  // found by fuzz_riccati, where LAPACK's dgebal stopped the process.
+  const MatrixXd one = MatrixXd::Identity(1, 1);
+  const rc::DynamicProblem p{one, 1e200 * one, one, one, one};
+  for (auto method : {rc::CareMethod::SignFunction, rc::CareMethod::Schur, rc::CareMethod::Newton}) {
+    rc::RiccatiSolverOptions options;
+    options.care_method = method;
+    for (const char* name : {"lyapunov-negative", "lyapunov-positive", "steady-state"}) {
+      auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name, options);
+      const auto r = solver->solve(p, 1.0);
+      EXPECT_EQ(r.status, RiccatiStatus::NonFiniteIntermediate) << name << ": " << r.message;
+      EXPECT_NE(r.message.find("S = B R^-1 B^T overflowed"), std::string::npos) << name << ": " << r.message;
+    }
+  }
+}

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "solvers/riccati/lyapunov.hpp"
 #include "solvers/riccati/matrix_exponential.hpp"
@@ -56,6 +57,23 @@ TEST(Lyapunov, NonSymmetricRightHandSideAndIndefiniteA) {
   MatrixXd X(3, 3);
   ASSERT_TRUE(lyapunov.solve(A, C, X).ok());
   EXPECT_MATRIX_NEAR(X, kronecker_lyapunov(A, C), 1e-12);  // as above, moderately conditioned
+}
+
+TEST(Lyapunov, NonFiniteMatrixIsReportedNotPassedToLapack) {
+  // dgees (and dgebal) stop the whole process on Inf/NaN; the solver must
+  // refuse first, naming the matrix.
+  LyapunovSolver lyapunov;
+  MatrixXd X(2, 2);
+  MatrixXd A = -MatrixXd::Identity(2, 2);
+  A(0, 1) = std::numeric_limits<double>::infinity();
+  auto report = lyapunov.solve(A, MatrixXd::Identity(2, 2), X);
+  EXPECT_EQ(report.status, RiccatiStatus::NonFiniteIntermediate);
+  EXPECT_NE(report.message.find("Lyapunov matrix is not finite"), std::string::npos) << report.message;
+  MatrixXd C = MatrixXd::Identity(2, 2);
+  C(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  report = lyapunov.solve(-MatrixXd::Identity(2, 2), C, X);
+  EXPECT_EQ(report.status, RiccatiStatus::NonFiniteIntermediate);
+  EXPECT_NE(report.message.find("right-hand side is not finite"), std::string::npos) << report.message;
 }
 
 TEST(Lyapunov, SingularOperatorIsReported) {

@@ -146,6 +146,22 @@ TEST(QuadrotorAgreement, SteppedHonoursAGivenSubinterval) {
   EXPECT_LE(relative_error(r.K, reference_riccati_solution(p, 1.0).K), 1e-12);
 }
 
+TEST(QuadrotorAgreement, SteppedRefusesMoreSubintervalsThanItsWorkLimit) {
+  // 1 s in sub-intervals of 0.05 s needs 20 (the test above); a limit of 19
+  // must refuse before stepping, naming the count and the limit.
+  RiccatiSolverOptions options;
+  options.subinterval_s = 0.05;
+  options.max_subintervals = 19;
+  StateTransitionSolver<Dyn, Dyn> stepped(DavisonMaki::Stepped, options);
+  const auto r = stepped.solve(to_dynamic(testing::translation_problem()), 1.0);
+  EXPECT_EQ(r.status, RiccatiStatus::NotConverged) << r.message;
+  EXPECT_NE(r.message.find("needs 20 sub-intervals"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("max_subintervals = 19"), std::string::npos) << r.message;
+  options.max_subintervals = 20;  // exactly enough: solves
+  StateTransitionSolver<Dyn, Dyn> enough(DavisonMaki::Stepped, options);
+  EXPECT_TRUE(enough.solve(to_dynamic(testing::translation_problem()), 1.0).ok());
+}
+
 TEST(QuadrotorAgreement, BackwardRk4WithTooLongAStepSaysSo) {
   // h = 0.05 s on the orientation subsystem (Hamiltonian rates ~ 17 /s):
   // RK4 is stable but far from 1e-8 accurate; the step-doubling estimate
