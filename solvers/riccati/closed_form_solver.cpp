@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "solvers/riccati/matrix_exponential.hpp"
+#include "solvers/riccati/small_inverse.hpp"
 
 namespace qsddre::riccati {
 
@@ -159,9 +160,14 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
     result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " + format_number(tau) + " s";
     return;
   }
-  // K = K_ss + P^-1
-  lu_.compute(P_);
-  work2_ = lu_.inverse();
+  // K = K_ss + P^-1 (a singular P shows as a non-finite or huge P^-1 below)
+  if constexpr (N == Eigen::Dynamic) {
+    lu_.compute(P_);
+    work2_ = lu_.inverse();
+  } else {
+    work2_ = P_;
+    if (invert_in_place(work2_).singular) work2_.setConstant(std::numeric_limits<double>::infinity());
+  }
   const double pinv_norm = work2_.norm();
   result.K = K_ss_;
   if (schur_coordinates_) {  // K = K_ss + V P^-1 V^T

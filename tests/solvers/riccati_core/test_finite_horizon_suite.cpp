@@ -223,9 +223,17 @@ TEST_P(EverySolver, FixedSizePathAgreesWithDynamic) {
       const auto rd = dynamic_solver->solve(qsddre::testing::to_dynamic(p), tau);
       ASSERT_EQ(rf.status, rd.status) << rf.message << " | " << rd.message;
       if (!rf.ok()) continue;
-      // Same algorithm; only Eigen's fixed/dynamic kernels differ in summation
-      // order: rounding-level differences amplified by cond <~ 1e3.
-      EXPECT_MATRIX_NEAR(rf.K, rd.K, 1e-12) << "tau " << tau;
+      // Same algorithm; the kernels differ (fixed size: Gauss–Jordan inverses
+      // and coefficient-based products; dynamic: LU and blocked GEMM), so the
+      // two agree to rounding amplified by cond <~ 1e3, or to the error each
+      // path estimates for itself where that is larger (lyapunov-positive's
+      // growing exponential).
+      const double own_estimates = std::isfinite(rf.diagnostics.error_estimate + rd.diagnostics.error_estimate)
+                                       ? rf.diagnostics.error_estimate + rd.diagnostics.error_estimate
+                                       : 0.0;
+      EXPECT_MATRIX_NEAR(rf.K, rd.K, std::max(1e-12, own_estimates))
+          << "tau " << tau << ", error estimates " << rf.diagnostics.error_estimate << " + "
+          << rd.diagnostics.error_estimate;
     }
   }
 }

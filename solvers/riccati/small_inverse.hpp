@@ -1,0 +1,78 @@
+#pragma once
+// In-place inverse of a small fixed-size matrix by Gauss–Jordan elimination
+// with partial (row) pivoting.
+//
+// Why not Eigen's PartialPivLU::inverse(): at 6 x 6 and 12 x 12 it solves
+// against the identity through the cache-blocked triangular-solve kernels,
+// whose packing costs more than the arithmetic (profile of the sign-function
+// CARE and of Eq. (21): ~20% of a solve in triangular_solve_matrix, gebp and
+// gemm_pack). Gauss–Jordan does the same n^3 flops as rank-1 updates of a
+// fixed-size matrix, which the compiler vectorises and unrolls.
+//
+// The pivot sequence is that of LU with partial pivoting (the rows below the
+// pivot hold the same Schur complement), so the pivots give what callers used
+// the LU for: their spread as a cheap singularity signal and log|det A| as
+// their sum of logs. Numerically the two are equally backward stable in
+// practice for inversion (Higham, Accuracy and Stability, section 14.4).
+// Dynamic-size matrices are not handled here: callers keep Eigen's LU.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <limits>
+
+namespace qsddre::riccati {
+
+struct SmallInverseReport {
+  double min_abs_pivot = 0.0;
+  double max_abs_pivot = 0.0;
+  double log_abs_determinant = 0.0;  ///< sum of log |pivot|
+  bool singular = false;             ///< a zero (or non-finite) pivot: the matrix is left partly overwritten
+  [[nodiscard]] double pivot_ratio() const { return max_abs_pivot > 0.0 ? min_abs_pivot / max_abs_pivot : 0.0; }
+};
+
+/// a <- a^-1 (a fixed-size square Eigen matrix).
+template <class Mat>
+SmallInverseReport invert_in_place(Mat& a) {
+  constexpr int kN = Mat::RowsAtCompileTime;
+  static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
+  using Column = Eigen::Matrix<double, kN, 1>;
+  using Row = Eigen::Matrix<double, 1, kN>;
+  SmallInverseReport report;
+  report.min_abs_pivot = std::numeric_limits<double>::infinity();
+  int row_of_pivot[kN];
+  for (int k = 0; k < kN; ++k) {
+    int p = k;
+    a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
+    p += k;
+    row_of_pivot[k] = p;
+    if (p != k) a.row(k).swap(a.row(p));
+    const double pivot = a(k, k);
+    const double abs_pivot = std::abs(pivot);
+    if (!(abs_pivot > 0.0) || !std::isfinite(abs_pivot)) {
+      report.singular = true;
+      report.min_abs_pivot = 0.0;
+      return report;
+    }
+    report.min_abs_pivot = std::min(report.min_abs_pivot, abs_pivot);
+    report.max_abs_pivot = std::max(report.max_abs_pivot, abs_pivot);
+    report.log_abs_determinant += std::log(abs_pivot);
+    // Row k becomes the pivot row of the inverse; every other row loses its
+    // multiple of it (column k turns into the k-th column of the inverse).
+    a(k, k) = 1.0;
+    a.row(k) /= pivot;
+    Column multipliers = a.col(k);
+    multipliers(k) = 0.0;
+    const double pivot_entry = a(k, k);
+    a.col(k).setZero();
+    a(k, k) = pivot_entry;
+    const Row pivot_row = a.row(k);
+    a.noalias() -= multipliers * pivot_row;
+  }
+  // Undo the row interchanges as column interchanges, last first.
+  for (int k = kN - 1; k >= 0; --k)
+    if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));
+  return report;
+}
+
+}  // namespace qsddre::riccati

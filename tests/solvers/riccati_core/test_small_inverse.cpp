@@ -1,0 +1,79 @@
+// invert_in_place (Gauss–Jordan, small fixed sizes) against Eigen's
+// PartialPivLU, an independent implementation, and the identity A A^-1 = I.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "solvers/riccati/small_inverse.hpp"
+
+namespace {
+
+using qsddre::riccati::invert_in_place;
+
+template <int N>
+void check_random(unsigned seed, double conditioning_decades) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss;
+  using Mat = Eigen::Matrix<double, N, N>;
+  Mat U, V;
+  for (auto* m : {&U, &V})
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i) (*m)(i, j) = gauss(rng);
+  // A = Q1 diag(10^-k) Q2: singular values spread over conditioning_decades.
+  const Mat Q1 = Eigen::HouseholderQR<Mat>(U).householderQ();
+  const Mat Q2 = Eigen::HouseholderQR<Mat>(V).householderQ();
+  Eigen::Matrix<double, N, 1> sigma;
+  for (int i = 0; i < N; ++i) sigma(i) = std::pow(10.0, -conditioning_decades * i / (N - 1));
+  const Mat A = Q1 * sigma.asDiagonal() * Q2;
+  Mat inverse = A;
+  const auto report = invert_in_place(inverse);
+  ASSERT_FALSE(report.singular);
+  const Eigen::PartialPivLU<Mat> lu(A);
+  const double cond = std::pow(10.0, conditioning_decades);
+  // Both inverses are backward stable: they agree to ~ n u cond(A) relative.
+  EXPECT_LE((inverse - lu.inverse()).norm() / lu.inverse().norm(), 1e2 * N * 2.2e-16 * cond) << "seed " << seed;
+  // A A^-1 = I to ~ n u cond(A) as well.
+  EXPECT_LE((A * inverse - Mat::Identity()).norm(), 1e2 * N * 2.2e-16 * cond) << "seed " << seed;
+  // Same pivot sequence as LU with partial pivoting: the same log|det| and pivots.
+  const auto lu_pivots = lu.matrixLU().diagonal().cwiseAbs();
+  // log|det| = sum of log|pivot|: the relative pivot errors (~ n u cond(A) each, see below) add up.
+  const double log_det_tolerance = 1e2 * N * N * 2.2e-16 * cond;
+  EXPECT_NEAR(report.log_abs_determinant, lu_pivots.array().log().sum(), log_det_tolerance);
+  // The smallest pivot is a Schur complement after cancellation: relative rounding ~ n u cond(A).
+  EXPECT_NEAR(report.pivot_ratio(), lu_pivots.minCoeff() / lu_pivots.maxCoeff(),
+              1e2 * N * 2.2e-16 * cond * report.pivot_ratio());
+  // and |det A| = prod sigma_i exactly (Q1, Q2 orthogonal)
+  EXPECT_NEAR(report.log_abs_determinant, sigma.array().log().sum(), log_det_tolerance);
+}
+
+TEST(SmallInverse, MatchesLuOnRandomMatrices6And12) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    check_random<6>(seed, 0.0);
+    check_random<6>(seed, 6.0);
+    check_random<12>(seed, 0.0);
+    check_random<12>(seed, 8.0);
+  }
+}
+
+TEST(SmallInverse, PivotingHandlesAZeroLeadingEntry) {
+  Eigen::Matrix<double, 3, 3> A;
+  A << 0, 1, 2, 1, 0, 3, 4, -3, 8;  // a(0,0) = 0: needs a row interchange
+  Eigen::Matrix<double, 3, 3> inverse = A;
+  ASSERT_FALSE(invert_in_place(inverse).singular);
+  Eigen::Matrix<double, 3, 3> expected;  // exact, by the adjugate: det A = -2
+  expected << -4.5, 7.0, -1.5, -2.0, 4.0, -1.0, 1.5, -2.0, 0.5;
+  EXPECT_LE((inverse - expected).norm(), 1e-14);  // a few roundings on O(1) entries
+}
+
+TEST(SmallInverse, SingularMatrixIsReported) {
+  Eigen::Matrix<double, 3, 3> A;
+  A << 1, 2, 3, 2, 4, 6, 1, 0, 1;  // row 2 = 2 row 1
+  EXPECT_TRUE(invert_in_place(A).singular);
+  Eigen::Matrix<double, 2, 2> nan_matrix;
+  nan_matrix << std::nan(""), 1, 1, 1;
+  EXPECT_TRUE(invert_in_place(nan_matrix).singular);
+}
+
+}  // namespace
