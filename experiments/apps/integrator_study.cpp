@@ -30,6 +30,11 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
   qe::FlightCase tumble{"open_loop_tumble", make_plant, [plant] { return std::make_unique<qe::OpenLoopManoeuvre>(plant); },
                         {}, rest, {}};
   tumble.options.final_time_s = quick ? 1.0 : 4.0;
+  // 10 Hz zero-order hold of the open-loop schedule: RK4 steps of 100 ms down
+  // to 12.5 ms, where its truncation error (~1e-6 .. 1e-10) stands above the
+  // reference floor and the observed order is measurable. At 1 kHz every step
+  // the runner allows (<= the control interval) is at the round-off floor.
+  tumble.options.control_rate_hz = 10.0;
   cases.push_back(tumble);
 
   qe::FlightCase spin{"spinning_hover", make_plant,
@@ -38,6 +43,9 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
   spin.initial_state.segment<3>(qq::quaternion_state::kBodyRate) << 3.0, -2.0, 5.0;
   spin.options.final_time_s = quick ? 10.0 : 100.0;
   spin.options.log_rate_hz = 10.0;
+  // Constant input, so the control rate only sets the longest RK4 step (and
+  // how often the quaternion is renormalised): 50 Hz, steps 20 .. 2.5 ms.
+  spin.options.control_rate_hz = 50.0;
   cases.push_back(spin);
 
   if (qc::controller_registry().contains("sddre")) {
@@ -49,6 +57,13 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
     regulation.options.final_time_s = quick ? 2.0 : scenario.final_time_s;
     regulation.options.control_rate_hz = scenario.control_rate_hz;
     cases.push_back(regulation);
+    // The paper's 1 kHz leaves RK4 at the round-off floor (no order to
+    // measure); the same loop at 20 Hz puts its steps (50 .. 6.25 ms) in the
+    // asymptotic range.
+    qe::FlightCase coarse = regulation;
+    coarse.name = "closed_loop_regulation_sddre_20hz";
+    coarse.options.control_rate_hz = 20.0;
+    cases.push_back(coarse);
   }
   return cases;
 }

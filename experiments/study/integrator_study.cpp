@@ -22,6 +22,7 @@ IntegratorSetting rk4_setting(double control_interval_s, int substeps) {
   s.integrator = "rk4";
   s.options.max_step_s = control_interval_s / substeps;
   s.accuracy_knob = s.options.max_step_s;
+  s.rk4_substeps = substeps;
   s.label = "rk4 h=" + Table::number(s.options.max_step_s, 3);
   return s;
 }
@@ -84,9 +85,12 @@ double max_quaternion_drift(const TimeSeries& s) {
 
 std::vector<IntegratorSetting> plant_integrator_settings(bool quick) {
   std::vector<IntegratorSetting> out;
-  const double control_interval_s = 1e-3;
-  for (int substeps : quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8})
-    out.push_back(rk4_setting(control_interval_s, substeps));
+  for (int substeps : quick ? std::vector<int>{1, 2, 4} : std::vector<int>{1, 2, 4, 8}) {
+    IntegratorSetting s;
+    s.integrator = "rk4";
+    s.rk4_substeps = substeps;
+    out.push_back(s);  // step and label are set per flight (its control interval)
+  }
   for (auto method : {ode::CvodeMethod::Bdf, ode::CvodeMethod::Adams})
     for (double rtol : quick ? std::vector<double>{1e-6} : std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10})
       out.push_back(cvode_setting(method, rtol));
@@ -100,15 +104,22 @@ std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCa
   for (const auto& c : cases) {
     const double interval_s = 1.0 / c.options.control_rate_hz;
     const Flown reference = fly(c, rk4_setting(interval_s, 64), QuaternionRenormalisation::None);
+    const Flown finer = fly(c, rk4_setting(interval_s, 128), QuaternionRenormalisation::None);
     const Flown check = fly(c, cvode_setting(ode::CvodeMethod::Bdf, 1e-12), QuaternionRenormalisation::None);
     if (!reference.result.completed())
       notes.push_back(c.name + ": reference run stopped: " + reference.result.message);
+    const double reference_floor = (reference.result.final_state - finer.result.final_state).norm();
     const double reference_accuracy = (reference.result.final_state - check.result.final_state).norm();
-    notes.push_back(c.name + ": reference (rk4, 64 sub-steps per control interval) vs cvode-bdf rtol=1e-12: " +
+    notes.push_back(c.name + " (control interval " + Table::number(interval_s, 3) +
+                    " s): reference (rk4, 64 sub-steps per control interval) vs 128 sub-steps: " +
+                    Table::number(reference_floor, 3) + " (the floor for observed orders), vs cvode-bdf rtol=1e-12: " +
                     Table::number(reference_accuracy, 3) + " in the final state");
     const double simulated_s = reference.result.final_time_s;
-    double previous_rk4_error = std::nan("");
-    for (const auto& setting : settings) {
+    const double order_floor = kOrderFloorFactor * reference_floor;
+    // The previous (twice as long) rk4 step's error, per renormalisation policy.
+    double previous_rk4_error[2] = {std::nan(""), std::nan("")};
+    for (const auto& listed : settings) {
+      const IntegratorSetting setting = listed.rk4_substeps > 0 ? rk4_setting(interval_s, listed.rk4_substeps) : listed;
       for (auto policy : {QuaternionRenormalisation::None, QuaternionRenormalisation::EveryControlStep}) {
         const Flown flown = fly(c, setting, policy);
         PlantStudyRow row;
@@ -123,12 +134,18 @@ std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCa
                                     : std::nan("");
         row.max_position_error_m = max_position_error_m(flown.result.series, reference.result.series);
         row.observed_order = std::nan("");
-        if (setting.integrator == "rk4" && policy == QuaternionRenormalisation::None) {
-          // Settings list rk4 steps halving in order: order = log2(e(2h)/e(h)).
-          // Below ~1e-11 the error is round-off, not truncation: no order.
-          if (previous_rk4_error > kRoundOffFloor && row.final_state_error > kRoundOffFloor)
-            row.observed_order = std::log2(previous_rk4_error / row.final_state_error);
-          previous_rk4_error = row.final_state_error;
+        if (setting.integrator != "rk4") {
+          row.order_note = "adaptive step (no step to halve)";
+        } else {
+          double& previous = previous_rk4_error[policy == QuaternionRenormalisation::None ? 0 : 1];
+          if (!(row.final_state_error > order_floor) || previous <= order_floor)
+            row.order_note = "error below " + Table::number(kOrderFloorFactor, 3) + " x reference floor " +
+                             Table::number(reference_floor, 2);
+          else if (std::isnan(previous))
+            row.order_note = "coarsest step (no 2h run)";
+          else
+            row.observed_order = std::log2(previous / row.final_state_error);  // settings halve h in order
+          previous = row.final_state_error;
         }
         row.rhs_evaluations_per_s =
             static_cast<double>(flown.result.counters.integrator_totals.rhs_evaluations) / simulated_s;
@@ -184,12 +201,12 @@ std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vect
 
 Table plant_study_table(const std::vector<PlantStudyRow>& rows) {
   Table t({"flight", "setting", "integrator", "accuracy_knob", "renormalisation", "final_state_error",
-           "max_position_error_m", "observed_order", "rhs_evaluations_per_s", "wall_time_per_simulated_s",
+           "max_position_error_m", "observed_order", "order_note", "rhs_evaluations_per_s", "wall_time_per_simulated_s",
            "max_quaternion_norm_drift", "status"});
   for (const auto& r : rows)
     t.add_row({r.flight, r.setting, r.integrator, Table::number(r.accuracy_knob, 3), r.renormalisation,
                Table::number(r.final_state_error, 3), Table::number(r.max_position_error_m, 3),
-               Table::number(r.observed_order, 3), Table::number(r.rhs_evaluations_per_s, 4),
+               Table::number(r.observed_order, 3), r.order_note, Table::number(r.rhs_evaluations_per_s, 4),
                Table::number(r.wall_time_per_simulated_s, 3), Table::number(r.max_quaternion_norm_drift, 3),
                r.status});
   return t;

@@ -22,10 +22,14 @@ struct IntegratorSetting {
   std::string integrator;  ///< registered name
   ode::IntegratorOptions options;
   double accuracy_knob = 0.0;  ///< the step (s) for rk4, rtol for cvode
+  /// rk4: sub-steps per control interval (the step is the flight's control
+  /// interval / this, set per flight); 0 for cvode.
+  int rk4_substeps = 0;
 };
 
-/// RK4 with 1, 2, 4, 8 sub-steps per 1 ms control interval; CVODE BDF and
-/// Adams at rtol 1e-4 .. 1e-10 (atol = rtol / 100). quick: fewer of each.
+/// RK4 with 1, 2, 4, 8 sub-steps per control interval (quick: 1, 2, 4), so
+/// consecutive settings halve the step; CVODE BDF and Adams at rtol 1e-4 ..
+/// 1e-10 (atol = rtol / 100; quick: 1e-6).
 [[nodiscard]] std::vector<IntegratorSetting> plant_integrator_settings(bool quick);
 
 /// A flight case of the plant study: plant, controller and run options
@@ -39,6 +43,11 @@ struct FlightCase {
   control::Reference reference;
 };
 
+/// Both errors of an order measurement must exceed the reference floor by
+/// this factor: the floor then moves each error by <= 1 %, the order by
+/// <= log2(1.01 / 0.99) = 0.03.
+inline constexpr double kOrderFloorFactor = 100.0;
+
 struct PlantStudyRow {
   std::string flight;
   std::string setting;
@@ -47,16 +56,22 @@ struct PlantStudyRow {
   std::string renormalisation;
   double final_state_error = 0.0;     ///< ||x(tf) - x_ref(tf)||_2 (mixed units: m, 1, m/s, rad/s)
   double max_position_error_m = 0.0;  ///< over the logged samples
-  double observed_order = 0.0;        ///< rk4: log2(error(2h) / error(h)); NaN otherwise
+  /// rk4: log2(error(2h) / error(h)) against the previous (twice as long)
+  /// step with the same renormalisation; NaN where order_note says why.
+  double observed_order = 0.0;
+  std::string order_note;             ///< empty when observed_order was measured
   double rhs_evaluations_per_s = 0.0; ///< per simulated second
   double wall_time_per_simulated_s = 0.0;
   double max_quaternion_norm_drift = 0.0;  ///< max | |q| - 1 | over the logged samples
   std::string status;
 };
 
-/// Flies every case with every setting (and, for the drift case, both
-/// renormalisation policies); errors against the case flown with RK4 at 1/64
-/// of the control interval, itself checked against CVODE BDF at rtol 1e-12.
+/// Flies every case with every setting and both renormalisation policies;
+/// errors against the case flown with RK4 at 1/64 of the control interval,
+/// itself checked against CVODE BDF at rtol 1e-12. The reference's floor is
+/// ||x_64(tf) - x_128(tf)|| (RK4 at 64 vs 128 sub-steps: the reference's
+/// truncation error plus the round-off both runs carry); an order is
+/// reported only where both errors exceed kOrderFloorFactor times it.
 [[nodiscard]] std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCase>& cases,
                                                                     const std::vector<IntegratorSetting>& settings,
                                                                     std::vector<std::string>& notes);

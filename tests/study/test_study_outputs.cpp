@@ -2,6 +2,8 @@
 // documented columns, and contain every registered solver and integrator.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -90,6 +92,36 @@ TEST(StudyOutputs, IntegratorStudyCoversEveryIntegrator) {
   EXPECT_EQ(plant.column("renormalisation"), (std::set<std::string>{"every-control-step", "none"}));
   const Csv riccati = read_csv(out / "riccati.csv");
   EXPECT_EQ(riccati.column("solver"), (std::set<std::string>{"backward-cvode", "backward-rk4"}));
+}
+
+// RK4's theoretical order is 4. Where the study measures an order (both
+// errors >= 100 x the reference floor) it must be 4 within +-0.3: the floor
+// moves it by <= 0.03, and the rest allows the h^5 term of the error to be up
+// to ~60 % of the h^4 term at the coarser step (log2(1.6 / 1.3) = 0.3).
+TEST(StudyOutputs, IntegratorStudyShowsRk4FourthOrder) {
+  const fs::path out = run_quick(QSDDRE_INTEGRATOR_STUDY " --no-plots", "integrator_study_order");
+  const Csv plant = read_csv(out / "plant.csv");
+  expect_columns(plant, {"flight", "integrator", "observed_order", "order_note"});
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(plant.header.begin(), plant.header.end(), name) - plant.header.begin());
+  };
+  const std::size_t flight = col("flight"), integrator = col("integrator"), order = col("observed_order"),
+                    note = col("order_note");
+  ASSERT_LT(note, plant.header.size());
+  std::set<std::string> flights_with_order;
+  for (const auto& r : plant.rows) {
+    const double observed = std::stod(r.at(order));
+    if (std::isnan(observed)) {
+      EXPECT_FALSE(r.at(note).empty()) << "observed_order nan without a reason: " << r.at(flight);
+      continue;
+    }
+    EXPECT_EQ(r.at(integrator), "rk4");
+    EXPECT_NEAR(observed, 4.0, 0.3) << r.at(flight);
+    flights_with_order.insert(r.at(flight));
+  }
+  // Open loop (tumble at 10 Hz, spinning hover at 50 Hz) and closed loop at 20 Hz.
+  EXPECT_EQ(flights_with_order,
+            (std::set<std::string>{"closed_loop_regulation_sddre_20hz", "open_loop_tumble", "spinning_hover"}));
 }
 
 TEST(StudyOutputs, ClosedLoopMatrixCoversEverySolverAndIntegrator) {
