@@ -75,15 +75,40 @@ constexpr double kResultSymmetryTolerance = 1e-8;
 // rounding in symmetrised products at the sizes used (n <= 48).
 constexpr double kPsdTolerance = 1e-10;
 
+
+template <int N>
+bool fail_validation(RiccatiResult<N>& r, RiccatiStatus s, std::string message) {
+  r.status = s;
+  r.message = std::move(message);
+  return false;
+}
+
+template <int N>
+bool validate_horizon(double horizon_s, RiccatiResult<N>& r) {
+  if (!std::isfinite(horizon_s))
+    return fail_validation(r, RiccatiStatus::NonFiniteInput, "horizon_s is " + format_number(horizon_s));
+  if (horizon_s < 0.0)
+    return fail_validation(r, RiccatiStatus::NegativeHorizon,
+                           "horizon_s = " + format_number(horizon_s) + " is negative (need tf - t >= 0)");
+  return true;
+}
+
 }  // namespace
 
 template <int N, int M>
-bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
-  auto fail = [&r](RiccatiStatus s, std::string msg) {
-    r.status = s;
-    r.message = std::move(msg);
-    return false;
+bool same_matrices(const RiccatiProblem<N, M>& a, const RiccatiProblem<N, M>& b) {
+  auto same = [](const auto& x, const auto& y) {
+    return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
   };
+  return same(a.A, b.A) && same(a.B, b.B) && same(a.Q, b.Q) && same(a.R, b.R) && same(a.F, b.F);
+}
+
+template bool same_matrices(const DynamicProblem&, const DynamicProblem&);
+template bool same_matrices(const SubsystemProblem&, const SubsystemProblem&);
+
+template <int N, int M>
+bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
+  auto fail = [&r](RiccatiStatus s, std::string msg) { return fail_validation(r, s, std::move(msg)); };
   const auto n = p.A.rows();
   if (p.A.cols() != n || p.B.rows() != n || p.Q.rows() != n || p.Q.cols() != n || p.F.rows() != n ||
       p.F.cols() != n || p.R.rows() != p.B.cols() || p.R.cols() != p.B.cols() || n == 0 || p.B.cols() == 0) {
@@ -93,9 +118,7 @@ bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiRe
        << ", F " << p.F.rows() << "x" << p.F.cols() << " (need A, Q, F n x n, B n x m, R m x m, n, m >= 1)";
     return fail(RiccatiStatus::DimensionMismatch, os.str());
   }
-  if (!std::isfinite(horizon_s)) return fail(RiccatiStatus::NonFiniteInput, "horizon_s is " + format_number(horizon_s));
-  if (horizon_s < 0.0)
-    return fail(RiccatiStatus::NegativeHorizon, "horizon_s = " + format_number(horizon_s) + " is negative (need tf - t >= 0)");
+  if (!validate_horizon(horizon_s, r)) return false;
   const char* names[] = {"A", "B", "Q", "R", "F"};
   const bool finite[] = {all_finite(p.A), all_finite(p.B), all_finite(p.Q), all_finite(p.R), all_finite(p.F)};
   for (int i = 0; i < 5; ++i)
@@ -155,7 +178,13 @@ typename FiniteHorizonRiccatiSolver<N, M>::Result FiniteHorizonRiccatiSolver<N, 
                                                                                           double horizon_s) {
   Result result;
   ++counters_.calls;
-  if (validate_problem(problem, horizon_s, result)) {
+  const bool known_valid = have_last_valid_problem_ && same_matrices(problem, last_valid_problem_);
+  const bool valid = known_valid ? validate_horizon(horizon_s, result) : validate_problem(problem, horizon_s, result);
+  if (valid && !known_valid) {
+    last_valid_problem_ = problem;
+    have_last_valid_problem_ = true;
+  }
+  if (valid) {
     do_solve(problem, horizon_s, result);
     check_result(result);
   }

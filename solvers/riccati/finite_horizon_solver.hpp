@@ -150,7 +150,18 @@ class FiniteHorizonRiccatiSolver {
   /// Called with a validated problem; fills result.K, diagnostics and status.
   virtual void do_solve(const Problem& problem, double horizon_s, Result& result) = 0;
   RiccatiCounters counters_;
+
+ private:
+  // The last problem that passed validation: a call with the same matrices
+  // (only tau changed) skips the matrix checks (R > 0 and Q, F PSD cost ~0.3
+  // us, a sixth of such a call) and checks only the horizon.
+  Problem last_valid_problem_;
+  bool have_last_valid_problem_ = false;
 };
+
+/// Bitwise-equal shapes and entries (no tolerance).
+template <int N, int M>
+bool same_matrices(const RiccatiProblem<N, M>& a, const RiccatiProblem<N, M>& b);
 
 /// The checks solve() makes before calling a solver (shapes, finite entries,
 /// R > 0, Q and F symmetric PSD, horizon >= 0). False, with result.status and

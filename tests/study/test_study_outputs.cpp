@@ -133,4 +133,26 @@ TEST(StudyOutputs, ClosedLoopMatrixCoversEverySolverAndIntegrator) {
   EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<6, 3>().names()));
   EXPECT_EQ(table.column("integrator"), as_set(qsddre::ode::integrator_registry().names()));
   EXPECT_EQ(table.column("scenario"), (std::set<std::string>{"cobra", "regulation"}));
+
+  // Every failure is accounted for: solver_failure_detail's counts ("... x39 at
+  // tau ...", one per subsystem and status) add up to solver_failures, so the
+  // table says which status and which horizons; failures.md gives the messages.
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(table.header.begin(), table.header.end(), name) - table.header.begin());
+  };
+  const std::size_t failures = col("solver_failures"), detail = col("solver_failure_detail");
+  ASSERT_LT(detail, table.header.size());
+  long flights_with_failures = 0;
+  for (const auto& r : table.rows) {
+    const std::string& d = r.at(detail);
+    long counted = 0;
+    for (std::size_t at = d.find(" x"); at != std::string::npos; at = d.find(" x", at + 2))
+      counted += std::stol(d.substr(at + 2));
+    EXPECT_EQ(counted, std::stol(r.at(failures))) << r.at(1) << " " << r.at(2) << ": " << d;
+    flights_with_failures += counted > 0;
+  }
+  // backward-rk4 at 1 ms refuses the orientation transient near tf (the
+  // quick flights are 0.5 s, all within it), so the check is exercised.
+  EXPECT_GT(flights_with_failures, 0);
+  EXPECT_TRUE(fs::exists(out / "failures.md"));
 }

@@ -268,6 +268,27 @@ TEST_P(EverySolver, InvalidInputIsAStatusWithAMessage) {
   expect(good, -1.0, RiccatiStatus::NegativeHorizon, "horizon_s = -1 is negative");
 }
 
+TEST_P(EverySolver, ValidationMemoryChecksEveryChangedProblem) {
+  // solve() skips the matrix checks for the matrices it validated last; a
+  // change in any one entry (here after a successful call) is checked again,
+  // and the horizon is checked on every call.
+  auto solver = make();
+  const auto good = qsddre::testing::to_dynamic(qsddre::testing::translation_problem());
+  ASSERT_TRUE(solver->solve(good, 0.5).ok());
+  EXPECT_EQ(solver->solve(good, -1.0).status, RiccatiStatus::NegativeHorizon);
+  EXPECT_EQ(solver->solve(good, std::nan("")).status, RiccatiStatus::NonFiniteInput);
+  auto p = good;
+  p.F(2, 2) = -1e-3;
+  EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::FNotSymmetricPsd);
+  ASSERT_TRUE(solver->solve(good, 0.5).ok());
+  p = good;
+  p.R(1, 1) = -p.R(1, 1);
+  EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::RNotPositiveDefinite);
+  p = good;
+  p.B.conservativeResize(6, 2);  // R stays 3 x 3
+  EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::DimensionMismatch);
+}
+
 INSTANTIATE_TEST_SUITE_P(Registered, EverySolver,
                          ::testing::ValuesIn(rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().names()),
                          [](const auto& info) {
