@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
       // same loop, so the comparison is fair; the paper's setup is flown by
       // the regulation and cobra experiments.
       scenario.control_rate_hz = 100.0;
-      scenario.log_rate_hz = 20.0;
+      // Every control step logged: solver_failure_detail reads each solve's status.
+      scenario.log_rate_hz = scenario.control_rate_hz;
       // backward-rk4 at 1 ms steps (its default is 0.1 ms): its own
       // step-doubling estimate still vouches for every K it returns.
       scenario.controller.solver_options.max_step_s = 1e-3;
@@ -49,7 +50,15 @@ int main(int argc, char** argv) {
       for (auto& r : qe::run_closed_loop_matrix(scenario, options)) rows.push_back(std::move(r));
     }
     qe::ExperimentOutput output(qe::closed_loop_matrix_table(rows));
-    std::cout << output.table.markdown();
+    // Why each failing flight's solver refused: its last failure message.
+    std::string failures = "# Solver failures: the last failure message of each flight that had any\n";
+    for (const auto& r : rows)
+      if (r.solver_failures > 0)
+        failures += "\n- " + r.scenario + ", " + r.solver + ", " + r.integrator + ": " +
+                    std::to_string(r.solver_failures) + " failed solves (" + r.solver_failure_detail +
+                    "); last: " + r.last_solver_failure + "\n";
+    output.files.emplace_back("failures.md", failures);
+    std::cout << output.table.markdown() << "\n" << failures;
     qe::write_experiment_output(out_dir, output, {"closed_loop_matrix", std::vector<std::string>(argv, argv + argc), 0},
                                 false, std::cerr);
     std::cerr << "closed_loop_matrix: results in " << out_dir.string() << "/\n";

@@ -2,6 +2,9 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
 
 #include "experiments/core/flight.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
@@ -51,6 +54,33 @@ std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSer
   return {translation.relative(), orientation.relative()};
 }
 
+// Which solves failed, from the statuses the SDDRE controller logs per row:
+// per subsystem, each failure status with its count and the horizon range.
+std::string solver_failure_detail(const TimeSeries& series) {
+  const std::size_t tau_col = series.column_index("horizon_s");
+  std::ostringstream os;
+  os.precision(3);
+  for (const char* subsystem : {"translation", "orientation"}) {
+    const std::size_t status_col = series.column_index(std::string(subsystem) + "_status");
+    std::map<int, long> counts;
+    double tau_min = std::numeric_limits<double>::infinity(), tau_max = 0.0;
+    for (std::size_t r = 0; r < series.row_count(); ++r) {
+      const int status = static_cast<int>(series.value(r, status_col));
+      if (status == static_cast<int>(riccati::RiccatiStatus::Success)) continue;
+      ++counts[status];
+      tau_min = std::min(tau_min, series.value(r, tau_col));
+      tau_max = std::max(tau_max, series.value(r, tau_col));
+    }
+    if (counts.empty()) continue;
+    if (os.tellp() > 0) os << "; ";
+    os << subsystem;
+    for (const auto& [status, count] : counts)
+      os << " " << riccati::to_string(static_cast<riccati::RiccatiStatus>(status)) << " x" << count;
+    os << " at tau " << tau_min << ".." << tau_max << " s";
+  }
+  return os.str();
+}
+
 }  // namespace
 
 std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const MatrixOptions& options) {
@@ -69,6 +99,8 @@ std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const Ma
       row.position_error_mm = flown.metrics.position_error_mm;
       row.energy = flown.metrics.energy;
       row.solver_failures = flown.solver_failures;
+      row.solver_failure_detail = solver_failure_detail(flown.series);
+      row.last_solver_failure = flown.last_solver_failure;
       row.solver_fallbacks = flown.solver_fallbacks;
       row.wall_time_per_simulated_s = flown.wall_time_s / std::max(flown.stop_time_s, 1e-9);
       std::tie(row.max_translation_gain_difference, row.max_orientation_gain_difference) =
@@ -82,12 +114,12 @@ std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const Ma
 Table closed_loop_matrix_table(const std::vector<MatrixRow>& rows) {
   Table t({"scenario", "solver", "integrator", "status", "position_error_mm", "energy",
            "max_translation_gain_difference", "max_orientation_gain_difference", "solver_failures",
-           "solver_fallbacks", "wall_time_per_simulated_s"});
+           "solver_failure_detail", "solver_fallbacks", "wall_time_per_simulated_s"});
   for (const auto& r : rows)
     t.add_row({r.scenario, r.solver, r.integrator, r.status, Table::number(r.position_error_mm, 4),
                Table::number(r.energy, 6), Table::number(r.max_translation_gain_difference, 3),
                Table::number(r.max_orientation_gain_difference, 3), std::to_string(r.solver_failures),
-               std::to_string(r.solver_fallbacks), Table::number(r.wall_time_per_simulated_s, 3)});
+               r.solver_failure_detail, std::to_string(r.solver_fallbacks), Table::number(r.wall_time_per_simulated_s, 3)});
   return t;
 }
 

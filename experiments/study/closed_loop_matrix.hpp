@@ -25,6 +25,11 @@ struct MatrixRow {
   double max_translation_gain_difference = 0.0;
   double max_orientation_gain_difference = 0.0;
   long solver_failures = 0;
+  /// The failed solves by subsystem and status, with the horizons they had,
+  /// e.g. "orientation inaccurate-result x39 at tau 0.01..0.39 s" (from the
+  /// logged statuses: every control step when log rate = control rate).
+  std::string solver_failure_detail;
+  std::string last_solver_failure;  ///< the controller's last failure message (why)
   long solver_fallbacks = 0;
   double wall_time_per_simulated_s = 0.0;
 };
