@@ -122,6 +122,9 @@ int main(int argc, char** argv) {
          {"backward-cvode", "strcol(\"solver\") eq \"backward-cvode\""}},
         "rhs_evaluations", "relative_error"));
     output.notes = notes;
+    std::string notes_md = "# Reference checks per flight\n";
+    for (const auto& n : notes) notes_md += "\n- " + n + "\n";
+    output.files.emplace_back("notes.md", notes_md);
     std::cout << output.table.markdown() << "\n" << riccati_table.markdown();
     for (const auto& n : notes) std::cout << "\n" << n << "\n";
     qe::write_experiment_output(out_dir, output, {"integrator_study", std::vector<std::string>(argv, argv + argc), 0},
