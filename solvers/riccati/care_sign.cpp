@@ -6,6 +6,7 @@
 #include "solvers/common/format.hpp"
 #include "solvers/riccati/care_residual.hpp"
 #include "solvers/riccati/small_inverse.hpp"
+#include "solvers/riccati/small_product.hpp"
 
 namespace qsddre::riccati {
 
@@ -20,16 +21,6 @@ constexpr double kQuadraticRegime = 1e-8;
 // Relative Newton step below which Z is tested for the Newton–Schulz ball.
 constexpr double kTryNewtonSchulz = 0.3;
 
-// dst = a * b (no aliasing). At fixed size (12 x 12) Eigen's blocked GEMM
-// spends more on packing than on arithmetic; the coefficient-based product
-// is ~3x faster there. Dynamic sizes keep the cache-blocked kernel.
-template <class Dst, class Lhs, class Rhs>
-void multiply(Dst& dst, const Lhs& a, const Rhs& b) {
-  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
-    dst.noalias() = a * b;
-  else
-    dst.noalias() = a.lazyProduct(b);
-}
 }  // namespace
 
 template <int N>

@@ -8,6 +8,7 @@
 
 #include "solvers/riccati/matrix_exponential.hpp"
 #include "solvers/riccati/small_inverse.hpp"
+#include "solvers/riccati/small_product.hpp"
 
 namespace qsddre::riccati {
 
@@ -152,9 +153,9 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
     result.message = "exp(-Acl tau) in Eq. (21): " + ex.message;
     return;
   }
-  work_.noalias() = exp_ * D_;
-  P_ = E_;
-  P_.noalias() += work_ * exp_.transpose();
+  multiply(work_, exp_, D_);
+  multiply(P_, work_, exp_.transpose());
+  P_ += E_;
   if (!P_.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
     result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " + format_number(tau) + " s";
@@ -171,8 +172,8 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   const double pinv_norm = work2_.norm();
   result.K = K_ss_;
   if (schur_coordinates_) {  // K = K_ss + V P^-1 V^T
-    work_.noalias() = V_ * work2_;
-    P_.noalias() = work_ * V_.transpose();
+    multiply(work_, V_, work2_);
+    multiply(P_, work_, V_.transpose());
     result.K += 0.5 * (P_ + P_.transpose());
   } else {
     result.K += 0.5 * (work2_ + work2_.transpose());
@@ -182,7 +183,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   // relative error n u in M, E one of n u ||E||; inverting P maps dP to
   // Pi dP Pi. With Pi M computed: ||dK|| <~ n u (||Pi||^2 ||E||
   // + ||Pi M||^2 ||D|| + 2 ||Pi|| ||M|| ||Pi M|| ||D||).
-  work_.noalias() = work2_ * exp_;  // P^-1 M
+  multiply(work_, work2_, exp_);  // P^-1 M
   const double pinv_m_norm = work_.norm();
   const double n = static_cast<double>(result.K.rows());
   const double k_error = n * kUnitRoundoff *
