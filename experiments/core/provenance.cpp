@@ -4,9 +4,7 @@
 #include <ctime>
 #include <sstream>
 
-#ifndef QSDDRE_GIT_REVISION
-#define QSDDRE_GIT_REVISION "unknown"
-#endif
+#include "qsddre_git_revision.h"  // generated at build time (experiments/core/git_revision.cmake)
 #ifndef QSDDRE_BUILD_TYPE
 #define QSDDRE_BUILD_TYPE "unknown"
 #endif
