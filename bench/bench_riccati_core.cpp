@@ -137,13 +137,17 @@ CareInput care_input(const std::string& which) {
   return {p.A, qt::input_weight_s(p.B, p.R), p.Q};
 }
 
-void care_schur(benchmark::State& state, std::string which) {
+// balancing: the default (dgebal/dgebak around dgees) or off, which is what
+// SB02MD does (no balancing): the pair shows what balancing costs.
+void care_schur(benchmark::State& state, std::string which, rc::Balancing balancing) {
   const CareInput in = care_input(which);
   rc::CareSolver care(in.A.rows());
   MatrixXd X(in.A.rows(), in.A.rows());
   rc::CareReport report;
+  rc::CareOptions options;
+  options.balancing = balancing;
   for (auto _ : state) {
-    report = care.solve_schur(in.A, in.S, in.Q, {}, X);
+    report = care.solve_schur(in.A, in.S, in.Q, options, X);
     benchmark::DoNotOptimize(X.data());
   }
   state.counters["residual"] = report.relative_residual;
@@ -250,7 +254,8 @@ const bool registered = [] {
   for (int n : kDynamicSizes) inputs.push_back(std::to_string(n));
   for (const auto& which : inputs) {
     const std::string suffix = which == "translation" || which == "orientation" ? which : "n:" + which;
-    benchmark::RegisterBenchmark(("care-schur/" + suffix).c_str(), care_schur, which);
+    benchmark::RegisterBenchmark(("care-schur/" + suffix).c_str(), care_schur, which, rc::Balancing::On);
+    benchmark::RegisterBenchmark(("care-schur-unbalanced/" + suffix).c_str(), care_schur, which, rc::Balancing::Off);
     benchmark::RegisterBenchmark(("slicot-sb02md/" + suffix).c_str(), slicot_sb02md, which);
     benchmark::RegisterBenchmark(("lyapunov-bartels-stewart/" + suffix).c_str(), lyapunov_bartels_stewart, which);
     benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);
