@@ -93,18 +93,22 @@ bool validate_horizon(double horizon_s, RiccatiResult<N>& r) {
   return true;
 }
 
-}  // namespace
-
 template <int N, int M>
-bool same_matrices(const RiccatiProblem<N, M>& a, const RiccatiProblem<N, M>& b) {
-  auto same = [](const auto& x, const auto& y) {
-    return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
-  };
-  return same(a.A, b.A) && same(a.B, b.B) && same(a.Q, b.Q) && same(a.R, b.R) && same(a.F, b.F);
+bool validate_finite_dynamics(const RiccatiProblem<N, M>& p, RiccatiResult<N>& r) {
+  if (!all_finite(p.A)) return fail_validation(r, RiccatiStatus::NonFiniteInput, "A has a non-finite entry");
+  if (!all_finite(p.B)) return fail_validation(r, RiccatiStatus::NonFiniteInput, "B has a non-finite entry");
+  return true;
 }
 
-template bool same_matrices(const DynamicProblem&, const DynamicProblem&);
-template bool same_matrices(const SubsystemProblem&, const SubsystemProblem&);
+/// Same shapes of every matrix and bitwise-equal Q, R, F.
+template <int N, int M>
+bool same_shapes_and_weights(const RiccatiProblem<N, M>& a, const RiccatiProblem<N, M>& b) {
+  auto same_shape = [](const auto& x, const auto& y) { return x.rows() == y.rows() && x.cols() == y.cols(); };
+  return same_shape(a.A, b.A) && same_shape(a.B, b.B) && same_shape(a.Q, b.Q) && same_shape(a.R, b.R) &&
+         same_shape(a.F, b.F) && a.Q == b.Q && a.R == b.R && a.F == b.F;
+}
+
+}  // namespace
 
 template <int N, int M>
 bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
@@ -119,9 +123,10 @@ bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiRe
     return fail(RiccatiStatus::DimensionMismatch, os.str());
   }
   if (!validate_horizon(horizon_s, r)) return false;
-  const char* names[] = {"A", "B", "Q", "R", "F"};
-  const bool finite[] = {all_finite(p.A), all_finite(p.B), all_finite(p.Q), all_finite(p.R), all_finite(p.F)};
-  for (int i = 0; i < 5; ++i)
+  if (!validate_finite_dynamics(p, r)) return false;
+  const char* names[] = {"Q", "R", "F"};
+  const bool finite[] = {all_finite(p.Q), all_finite(p.R), all_finite(p.F)};
+  for (int i = 0; i < 3; ++i)
     if (!finite[i]) return fail(RiccatiStatus::NonFiniteInput, std::string(names[i]) + " has a non-finite entry");
   if (relative_asymmetry(p.R) > kInputSymmetryTolerance)
     return fail(RiccatiStatus::RNotPositiveDefinite,
@@ -178,8 +183,9 @@ typename FiniteHorizonRiccatiSolver<N, M>::Result FiniteHorizonRiccatiSolver<N, 
                                                                                           double horizon_s) {
   Result result;
   ++counters_.calls;
-  const bool known_valid = have_last_valid_problem_ && same_matrices(problem, last_valid_problem_);
-  const bool valid = known_valid ? validate_horizon(horizon_s, result) : validate_problem(problem, horizon_s, result);
+  const bool known_valid = have_last_valid_problem_ && same_shapes_and_weights(problem, last_valid_problem_);
+  const bool valid = known_valid ? validate_horizon(horizon_s, result) && validate_finite_dynamics(problem, result)
+                                 : validate_problem(problem, horizon_s, result);
   if (valid && !known_valid) {
     last_valid_problem_ = problem;
     have_last_valid_problem_ = true;

@@ -152,16 +152,13 @@ class FiniteHorizonRiccatiSolver {
   RiccatiCounters counters_;
 
  private:
-  // The last problem that passed validation: a call with the same matrices
-  // (only tau changed) skips the matrix checks (R > 0 and Q, F PSD cost ~0.3
-  // us, a sixth of such a call) and checks only the horizon.
+  // The last problem that passed validation: a call with the same shapes and
+  // the same weights Q, R, F (bitwise; in closed loop only A and B change)
+  // skips the weight checks (R > 0 and Q, F PSD: ~0.3 us, a sixth of a call
+  // that changes only tau) and checks the horizon and that A, B are finite.
   Problem last_valid_problem_;
   bool have_last_valid_problem_ = false;
 };
-
-/// Bitwise-equal shapes and entries (no tolerance).
-template <int N, int M>
-bool same_matrices(const RiccatiProblem<N, M>& a, const RiccatiProblem<N, M>& b);
 
 /// The checks solve() makes before calling a solver (shapes, finite entries,
 /// R > 0, Q and F symmetric PSD, horizon >= 0). False, with result.status and

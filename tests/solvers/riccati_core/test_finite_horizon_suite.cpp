@@ -269,9 +269,9 @@ TEST_P(EverySolver, InvalidInputIsAStatusWithAMessage) {
 }
 
 TEST_P(EverySolver, ValidationMemoryChecksEveryChangedProblem) {
-  // solve() skips the matrix checks for the matrices it validated last; a
-  // change in any one entry (here after a successful call) is checked again,
-  // and the horizon is checked on every call.
+  // solve() skips the weight checks for the weights it validated last; a
+  // change in any one entry of a weight (here after a successful call) is
+  // checked again; the horizon, A and B are checked on every call.
   auto solver = make();
   const auto good = qsddre::testing::to_dynamic(qsddre::testing::translation_problem());
   ASSERT_TRUE(solver->solve(good, 0.5).ok());
@@ -284,6 +284,17 @@ TEST_P(EverySolver, ValidationMemoryChecksEveryChangedProblem) {
   p = good;
   p.R(1, 1) = -p.R(1, 1);
   EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::RNotPositiveDefinite);
+  ASSERT_TRUE(solver->solve(good, 0.5).ok());
+  p = good;  // same weights, new dynamics: only A and B are checked, and they are
+  p.A(3, 1) = std::numeric_limits<double>::infinity();
+  auto r = solver->solve(p, 0.5);
+  EXPECT_EQ(r.status, RiccatiStatus::NonFiniteInput);
+  EXPECT_NE(r.message.find("A has a non-finite entry"), std::string::npos) << r.message;
+  p = good;
+  p.B(0, 2) = std::nan("");
+  r = solver->solve(p, 0.5);
+  EXPECT_EQ(r.status, RiccatiStatus::NonFiniteInput);
+  EXPECT_NE(r.message.find("B has a non-finite entry"), std::string::npos) << r.message;
   p = good;
   p.B.conservativeResize(6, 2);  // R stays 3 x 3
   EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::DimensionMismatch);
