@@ -44,20 +44,8 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       change = Z_next_.template lpNorm<1>();
       Z_ += Z_next_;
     } else {  // scaled Newton: Z <- (c Z + Z^-1 / c) / 2
-      // Z^-1 and the pivots of its LU (Gauss–Jordan at fixed size: same pivots).
-      double pivot_ratio = 0.0, log_abs_det = 0.0;
-      if constexpr (N == Eigen::Dynamic) {
-        lu_.compute(Z_);
-        const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
-        pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
-        log_abs_det = pivots.array().log().sum();
-        Z_next_ = lu_.inverse();
-      } else {
-        Z_next_ = Z_;
-        const SmallInverseReport inverse = invert_in_place(Z_next_);
-        pivot_ratio = inverse.singular ? 0.0 : inverse.pivot_ratio();
-        log_abs_det = inverse.log_abs_determinant;
-      }
+      const SmallInverseReport inverse = invert_with_pivots(Z_, Z_next_, lu_);  // Z_next_ = Z^-1
+      const double pivot_ratio = inverse.pivot_ratio();
       // Cheap singularity signal (pivot spread of U; the 1-norm rcond
       // estimate would cost as much as the inverse itself).
       if (!(pivot_ratio > 1e2 * kUnitRoundoff)) {
@@ -67,7 +55,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
         return false;
       }
       // Determinant scaling c = |det Z|^(-1/2n) (Byers), from the pivots.
-      const double scale = std::exp(-log_abs_det / static_cast<double>(n2));
+      const double scale = std::exp(-inverse.log_abs_determinant / static_cast<double>(n2));
       Z_next_ *= 0.5 / scale;
       Z_next_ += (0.5 * scale) * Z_;
       change = (Z_next_ - Z_).template lpNorm<1>();

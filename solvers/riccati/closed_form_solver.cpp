@@ -162,13 +162,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
     return;
   }
   // K = K_ss + P^-1 (a singular P shows as a non-finite or huge P^-1 below)
-  if constexpr (N == Eigen::Dynamic) {
-    lu_.compute(P_);
-    work2_ = lu_.inverse();
-  } else {
-    work2_ = P_;
-    if (invert_in_place(work2_).singular) work2_.setConstant(std::numeric_limits<double>::infinity());
-  }
+  if (invert_with_pivots(P_, work2_, lu_).singular) work2_.setConstant(std::numeric_limits<double>::infinity());
   const double pinv_norm = work2_.norm();
   result.K = K_ss_;
   if (schur_coordinates_) {  // K = K_ss + V P^-1 V^T

@@ -14,9 +14,12 @@
 // the LU for: their spread as a cheap singularity signal and log|det A| as
 // their sum of logs. Numerically the two are equally backward stable in
 // practice for inversion (Higham, Accuracy and Stability, section 14.4).
-// Dynamic-size matrices are not handled here: callers keep Eigen's LU.
+// invert_with_pivots() is what callers use: Gauss–Jordan at fixed size,
+// Eigen's LU at dynamic size (where the blocked kernels pay off), with the
+// same report either way.
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <limits>
@@ -73,6 +76,28 @@ SmallInverseReport invert_in_place(Mat& a) {
   for (int k = kN - 1; k >= 0; --k)
     if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));
   return report;
+}
+
+/// inverse = a^-1, with the pivots of a's LU (partial pivoting). lu is the
+/// caller's workspace, used only at dynamic size. On a singular report the
+/// content of inverse is unspecified.
+template <class Mat, class Lu>
+SmallInverseReport invert_with_pivots(const Mat& a, Mat& inverse, Lu& lu) {
+  if constexpr (Mat::RowsAtCompileTime != Eigen::Dynamic) {
+    inverse = a;
+    return invert_in_place(inverse);
+  } else {
+    lu.compute(a);
+    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    SmallInverseReport report;
+    report.min_abs_pivot = pivots.minCoeff();
+    report.max_abs_pivot = pivots.maxCoeff();
+    report.log_abs_determinant = pivots.array().log().sum();
+    report.singular = !(report.min_abs_pivot > 0.0) || !std::isfinite(report.max_abs_pivot);
+    if (report.singular) report.min_abs_pivot = 0.0;
+    inverse = lu.inverse();
+    return report;
+  }
 }
 
 }  // namespace qsddre::riccati

@@ -11,6 +11,7 @@
 namespace {
 
 using qsddre::riccati::invert_in_place;
+using qsddre::riccati::invert_with_pivots;
 
 template <int N>
 void check_random(unsigned seed, double conditioning_decades) {
@@ -74,6 +75,29 @@ TEST(SmallInverse, SingularMatrixIsReported) {
   Eigen::Matrix<double, 2, 2> nan_matrix;
   nan_matrix << std::nan(""), 1, 1, 1;
   EXPECT_TRUE(invert_in_place(nan_matrix).singular);
+}
+
+TEST(SmallInverse, DynamicSizeGivesTheSameReportThroughEigensLu) {
+  Eigen::Matrix<double, 3, 3> A;
+  A << 0, 1, 2, 1, 0, 3, 4, -3, 8;
+  Eigen::Matrix<double, 3, 3> fixed_inverse;
+  Eigen::PartialPivLU<Eigen::Matrix<double, 3, 3>> fixed_lu;
+  Eigen::MatrixXd dynamic_inverse;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dynamic_lu;
+  const auto fixed = invert_with_pivots(A, fixed_inverse, fixed_lu);
+  const auto dynamic = invert_with_pivots(Eigen::MatrixXd(A), dynamic_inverse, dynamic_lu);
+  ASSERT_FALSE(fixed.singular);
+  ASSERT_FALSE(dynamic.singular);
+  // Same pivots (4, 1.75, 2/7: |det| = 2) and inverse, to a few roundings of O(1) numbers.
+  EXPECT_NEAR(dynamic.log_abs_determinant, std::log(2.0), 1e-14);
+  EXPECT_NEAR(fixed.log_abs_determinant, dynamic.log_abs_determinant, 1e-14);
+  EXPECT_NEAR(fixed.pivot_ratio(), dynamic.pivot_ratio(), 1e-14);
+  EXPECT_LE((fixed_inverse - dynamic_inverse).norm(), 1e-14);
+  Eigen::MatrixXd singular(3, 3);
+  singular << 1, 2, 3, 2, 4, 6, 1, 0, 1;
+  const auto report = invert_with_pivots(Eigen::MatrixXd(singular), dynamic_inverse, dynamic_lu);
+  EXPECT_TRUE(report.singular);
+  EXPECT_EQ(report.pivot_ratio(), 0.0);
 }
 
 }  // namespace
