@@ -9,16 +9,18 @@
 #include <algorithm>
 #include <limits>
 
+#include "solvers/riccati/small_product.hpp"
+
 namespace qsddre::riccati {
 
 template <class MatA, class MatS, class MatQ, class MatX, class Scratch>
 double care_relative_residual(const MatA& A, const MatS& S, const MatQ& Q, const MatX& X, Scratch& work,
                               Scratch& residual) {
-  work.noalias() = S * X;
+  multiply(work, S, X);
   residual = Q;
-  residual.noalias() += A.transpose() * X;
-  residual.noalias() += X * A;
-  residual.noalias() -= X * work;
+  multiply_add(residual, A.transpose(), X);
+  multiply_add(residual, X, A);
+  multiply_subtract(residual, X, work);
   return residual.norm() / std::max({X.norm(), Q.norm(), std::numeric_limits<double>::min()});
 }
 

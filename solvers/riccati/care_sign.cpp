@@ -6,6 +6,7 @@
 #include "solvers/common/format.hpp"
 #include "solvers/riccati/care_residual.hpp"
 #include "solvers/riccati/small_inverse.hpp"
+#include "solvers/riccati/small_least_squares.hpp"
 #include "solvers/riccati/small_product.hpp"
 
 namespace qsddre::riccati {
@@ -81,12 +82,10 @@ double SignFunctionCare<N>::extract_root(double s, MatN& X) {
   rhs_.topRows(n) = -Z_.topLeftCorner(n, n);
   rhs_.topRows(n).diagonal().array() -= s;
   rhs_.bottomRows(n) = -Z_.bottomLeftCorner(n, n);
-  qr_.compute(basis_);
-  X.noalias() = qr_.solve(rhs_);
+  const double conditioning = least_squares_solve(basis_, rhs_, X, qr_);
   work_ = 0.5 * (X + X.transpose());
   X = work_;
-  const auto r_diagonal = qr_.matrixQR().diagonal().cwiseAbs();
-  return r_diagonal.minCoeff() / r_diagonal.maxCoeff();
+  return conditioning;
 }
 
 template <int N>

@@ -69,7 +69,7 @@ class SignFunctionCare {
   MatH Z_, Z_next_, Z_square_;
   Eigen::PartialPivLU<MatH> lu_;
   Basis basis_, rhs_;
-  Eigen::HouseholderQR<Basis> qr_;
+  Eigen::HouseholderQR<Basis> qr_;  // dynamic size only (least_squares_solve)
   MatN stabilizing_, anti_stabilizing_, work_, residual_;
 };
 

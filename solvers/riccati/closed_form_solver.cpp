@@ -14,6 +14,16 @@ namespace qsddre::riccati {
 
 namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+
+// inverse = a^-1 and 1 / (||a||_F ||a^-1||_F), the reciprocal of a's
+// Frobenius-norm condition number (0 if a is singular): exact for the computed
+// inverse, and never larger than the 2-norm rcond, so it is the stricter test.
+template <class Mat, class Lu>
+double reciprocal_condition(const Mat& a, Mat& inverse, Lu& lu) {
+  if (invert_with_pivots(a, inverse, lu).singular) return 0.0;
+  const double condition = a.norm() * inverse.norm();
+  return std::isfinite(condition) && condition > 0.0 ? 1.0 / condition : 0.0;
+}
 }  // namespace
 
 template <int N, int M>
@@ -45,11 +55,7 @@ bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
   bool have_e = false;
   if (const MatN* other_root = tracker_.other_root()) {
     work_ = *other_root - K_ss_;  // D with Acl^T D + D Acl - D S D = 0, E = D^-1
-    lu_.compute(work_);
-    if (lu_.rcond() >= 1e3 * kUnitRoundoff) {
-      E_ = lu_.inverse();
-      have_e = true;
-    }
+    have_e = reciprocal_condition(work_, E_, lu_) >= 1e3 * kUnitRoundoff;
   }
   if (!have_e || schur_coordinates_) {
     work_ = -exponent_;  // Acl
@@ -76,7 +82,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   // S = B R^-1 B^T
   r_factor_.compute(p.R);
   b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
-  S_.noalias() = b_rinv_ * p.B.transpose();
+  multiply(S_, b_rinv_, p.B.transpose());
   // K_ss, the chosen root of the CARE (Eq. 16)
   const CareReport care = tracker_.solve(p, S_);
   RiccatiDiagnostics& d = care_diagnostics_;
@@ -97,7 +103,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   K_ss_ = tracker_.root();
   // -Acl = S K_ss - A (exponent_ becomes -T if Eq. 21 is evaluated in Schur coordinates)
   exponent_ = -p.A;
-  exponent_.noalias() += S_ * K_ss_;
+  multiply_add(exponent_, S_, K_ss_);
   if (!solve_equation_22(result)) return false;
   work_ = 0.5 * (E_ + E_.transpose());
   E_ = work_;
@@ -107,26 +113,24 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
   terminal_is_root_ = work_.norm() <= zero_tolerance;
   if (!terminal_is_root_) {
-    lu_.compute(work_);
-    const double rcond = lu_.rcond();
+    const double rcond = reciprocal_condition(work_, D_, lu_);  // D_ = Pf
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = d;
       result.status = RiccatiStatus::SingularTerminalDifference;
-      result.message = "F - K_ss is singular: rcond(F - K_ss) = " + format_number(rcond) + ", ||F - K_ss||_F = " +
+      result.message = "F - K_ss is singular: rcond(F - K_ss) = 1 / (||F - K_ss||_F ||(F - K_ss)^-1||_F) = " + format_number(rcond) + ", ||F - K_ss||_F = " +
                        format_number(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
       return false;
     }
-    D_ = lu_.inverse();  // Pf
     D_ -= E_;
     work_ = 0.5 * (D_ + D_.transpose());
     D_ = work_;
     d_norm_ = D_.norm();
   }
   if (schur_coordinates_ && !terminal_is_root_) {  // E, D -> V^T (.) V; -Acl -> -T
-    work_.noalias() = E_ * V_;
-    E_.noalias() = V_.transpose() * work_;
-    work_.noalias() = D_ * V_;
-    D_.noalias() = V_.transpose() * work_;
+    multiply(work_, E_, V_);
+    multiply(E_, V_.transpose(), work_);
+    multiply(work_, D_, V_);
+    multiply(D_, V_.transpose(), work_);
     exponent_ = -lyapunov_.schur_form();
   }
   last_F_ = p.F;

@@ -44,6 +44,11 @@ SmallInverseReport invert_in_place(Mat& a) {
   SmallInverseReport report;
   report.min_abs_pivot = std::numeric_limits<double>::infinity();
   int row_of_pivot[kN];
+  // log|det| = log(mantissa product) + exponent sum * ln 2: one log per
+  // inverse instead of one per pivot (the product is renormalised by frexp
+  // at every pivot, so it can neither overflow nor underflow).
+  double pivot_product_mantissa = 1.0;
+  int pivot_product_exponent = 0;
   for (int k = 0; k < kN; ++k) {
     int p = k;
     a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
@@ -59,7 +64,9 @@ SmallInverseReport invert_in_place(Mat& a) {
     }
     report.min_abs_pivot = std::min(report.min_abs_pivot, abs_pivot);
     report.max_abs_pivot = std::max(report.max_abs_pivot, abs_pivot);
-    report.log_abs_determinant += std::log(abs_pivot);
+    int exponent = 0;
+    pivot_product_mantissa = std::frexp(pivot_product_mantissa * abs_pivot, &exponent);
+    pivot_product_exponent += exponent;
     // Row k becomes the pivot row of the inverse; every other row loses its
     // multiple of it (column k turns into the k-th column of the inverse).
     a(k, k) = 1.0;
@@ -72,6 +79,8 @@ SmallInverseReport invert_in_place(Mat& a) {
     const Row pivot_row = a.row(k);
     a.noalias() -= multipliers * pivot_row;
   }
+  report.log_abs_determinant =
+      std::log(pivot_product_mantissa) + static_cast<double>(pivot_product_exponent) * std::log(2.0);
   // Undo the row interchanges as column interchanges, last first.
   for (int k = kN - 1; k >= 0; --k)
     if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));

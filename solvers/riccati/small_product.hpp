@@ -18,4 +18,22 @@ void multiply(Dst& dst, const Lhs& a, const Rhs& b) {
     dst.noalias() = a.lazyProduct(b);
 }
 
+/// dst += a * b (no aliasing), with the same choice of kernel as multiply().
+template <class Dst, class Lhs, class Rhs>
+void multiply_add(Dst& dst, const Lhs& a, const Rhs& b) {
+  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
+    dst.noalias() += a * b;
+  else
+    dst.noalias() += a.lazyProduct(b);
+}
+
+/// dst -= a * b (no aliasing), with the same choice of kernel as multiply().
+template <class Dst, class Lhs, class Rhs>
+void multiply_subtract(Dst& dst, const Lhs& a, const Rhs& b) {
+  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
+    dst.noalias() -= a * b;
+  else
+    dst.noalias() -= a.lazyProduct(b);
+}
+
 }  // namespace qsddre::riccati

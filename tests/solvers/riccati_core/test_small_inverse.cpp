@@ -58,6 +58,18 @@ TEST(SmallInverse, MatchesLuOnRandomMatrices6And12) {
   }
 }
 
+TEST(SmallInverse, LogDeterminantOfHugeAndTinyPivotsDoesNotOverflow) {
+  // |det| = (1e200)^12 and (1e-200)^12 are far outside double range; the
+  // log is exact: 12 * (+-200) ln 10 (rounding of a sum of 12 logs of size 460).
+  for (const double scale : {1e200, 1e-200}) {
+    Eigen::Matrix<double, 12, 12> A = scale * Eigen::Matrix<double, 12, 12>::Identity();
+    A(0, 11) = 0.5 * scale;  // not diagonal, still det = scale^12
+    const auto report = invert_in_place(A);
+    ASSERT_FALSE(report.singular);
+    EXPECT_NEAR(report.log_abs_determinant, 12.0 * std::log(scale), 1e-12 * 12.0 * std::abs(std::log(scale)));
+  }
+}
+
 TEST(SmallInverse, PivotingHandlesAZeroLeadingEntry) {
   Eigen::Matrix<double, 3, 3> A;
   A << 0, 1, 2, 1, 0, 3, 4, -3, 8;  // a(0,0) = 0: needs a row interchange
