@@ -1,6 +1,7 @@
 // Both CARE roots from the matrix sign function (see care_sign.hpp).
 #include "solvers/riccati/care_sign.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solvers/common/format.hpp"
@@ -24,6 +25,53 @@ constexpr double kTryNewtonSchulz = 0.3;
 
 }  // namespace
 
+// M, N, K of Z^2 - I from the Hamiltonian part E, F, G of Z; returns
+// ||Z^2 - I||_1 (column sums of [[M, N], [K, M^T]]).
+template <int N>
+double SignFunctionCare<N>::square_minus_identity() {
+  const auto n = E_.rows();
+  E_ = 0.5 * (Z_.topLeftCorner(n, n) - Z_.bottomRightCorner(n, n).transpose());
+  F_ = 0.5 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
+  G_ = 0.5 * (Z_.bottomLeftCorner(n, n) + Z_.bottomLeftCorner(n, n).transpose());
+  multiply(M_, E_, E_);
+  multiply_add(M_, F_, G_);  // M = E^2 + F G - I
+  M_.diagonal().array() -= 1.0;
+  multiply(product_, E_, F_);
+  N_ = product_ - product_.transpose();  // N = E F - F E^T
+  multiply(product_, G_, E_);
+  K_ = product_ - product_.transpose();  // K = G E - E^T G
+  double norm = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    norm = std::max(norm, M_.col(j).template lpNorm<1>() + K_.col(j).template lpNorm<1>());
+    norm = std::max(norm, N_.col(j).template lpNorm<1>() + M_.row(j).template lpNorm<1>());
+  }
+  return norm;
+}
+
+// Z <- Z - Z (Z^2 - I) / 2 on the blocks (needs square_minus_identity() of
+// this Z); returns ||Z_new - Z||_1.
+template <int N>
+double SignFunctionCare<N>::newton_schulz_step() {
+  const auto n = E_.rows();
+  // Z (Z^2 - I) = [[E M + F K, E N + F M^T], [G M - E^T K, -(E M + F K)^T]]
+  multiply(product_, E_, M_);
+  multiply_add(product_, F_, K_);
+  Z_next_.topLeftCorner(n, n) = -0.5 * product_;
+  Z_next_.bottomRightCorner(n, n) = 0.5 * product_.transpose();
+  multiply(product_, E_, N_);
+  multiply_add(product_, F_, M_.transpose());
+  Z_next_.topRightCorner(n, n) = -0.25 * (product_ + product_.transpose());
+  multiply(product_, G_, M_);
+  multiply_subtract(product_, E_.transpose(), K_);
+  Z_next_.bottomLeftCorner(n, n) = -0.25 * (product_ + product_.transpose());
+  const double change = Z_next_.template lpNorm<1>();
+  Z_.topLeftCorner(n, n) = E_ + Z_next_.topLeftCorner(n, n);
+  Z_.topRightCorner(n, n) = F_ + Z_next_.topRightCorner(n, n);
+  Z_.bottomLeftCorner(n, n) = G_ + Z_next_.bottomLeftCorner(n, n);
+  Z_.bottomRightCorner(n, n) = -Z_.topLeftCorner(n, n).transpose();
+  return change;
+}
+
 template <int N>
 bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions& options) {
   const auto n2 = Z_.rows();
@@ -34,16 +82,9 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     const double z_norm = Z_.template lpNorm<1>();
     // Z^2 - I is only worth forming once Newton's steps have become small.
     double involution_defect = std::numeric_limits<double>::infinity();
-    if (change <= kTryNewtonSchulz * z_norm) {
-      multiply(Z_square_, Z_, Z_);
-      Z_square_.diagonal().array() -= 1.0;
-      involution_defect = Z_square_.template lpNorm<1>();
-    }
+    if (change <= kTryNewtonSchulz * z_norm) involution_defect = square_minus_identity();
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
-      multiply(Z_next_, Z_, Z_square_);
-      Z_next_ *= -0.5;
-      change = Z_next_.template lpNorm<1>();
-      Z_ += Z_next_;
+      change = newton_schulz_step();
     } else {  // scaled Newton: Z <- (c Z + Z^-1 / c) / 2
       const SmallInverseReport inverse = invert_with_pivots(Z_, Z_next_, lu_);  // Z_next_ = Z^-1
       const double pivot_ratio = inverse.pivot_ratio();
@@ -93,7 +134,7 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   const auto n = A.rows();
   Z_.resize(2 * n, 2 * n);
   Z_next_.resize(2 * n, 2 * n);
-  Z_square_.resize(2 * n, 2 * n);
+  for (MatN* block : {&E_, &F_, &G_, &M_, &N_, &K_, &product_}) block->resize(n, n);
   basis_.resize(2 * n, n);
   rhs_.resize(2 * n, n);
   stabilizing_.resize(n, n);

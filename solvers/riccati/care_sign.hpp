@@ -13,7 +13,14 @@
 // W by Newton's iteration Z <- (c Z + Z^-1 / c) / 2 with determinant scaling
 // c = |det Z|^(-1/2n) while far from convergence, then the inverse-free
 // Newton–Schulz iteration Z <- Z (3 I - Z^2) / 2 once ||Z^2 - I||_1 < 1/4
-// (quadratic convergence in that ball; two products instead of an inverse).
+// (quadratic convergence in that ball). Every iterate is Hamiltonian (a
+// rational function of H; Byers 1987), so the Newton–Schulz products are
+// formed from the n x n blocks of Z = [[E, F], [G, -E^T]] with F, G
+// symmetric: Z^2 - I = [[M, N], [K, M^T]] with N = EF - (EF)^T and
+// K = GE - (GE)^T needs 4 block products instead of 8, and the Hamiltonian
+// update Z (Z^2 - I) 6 instead of 8; reading E, F, G as the Hamiltonian part
+// of Z also removes the rounding-level departure from structure left by the
+// Newton steps' inverses.
 //
 // Why it is here: the closed form of Section 5 needs K_ss and the
 // solution E of Eq. (22); with both roots, E = (K_other - K_ss)^-1 exactly
@@ -64,9 +71,14 @@ class SignFunctionCare {
 
  private:
   bool iterate_sign(SignCareReport& report, const CareOptions& options);
+  double square_minus_identity();
+  double newton_schulz_step();
   double extract_root(double sign_of_root, MatN& X);
 
-  MatH Z_, Z_next_, Z_square_;
+  MatH Z_, Z_next_;
+  // Hamiltonian blocks of Z = [[E, F], [G, -E^T]] (F, G symmetric) and of the
+  // skew-Hamiltonian Z^2 - I = [[M, N], [K, M^T]] (N, K skew-symmetric)
+  MatN E_, F_, G_, M_, N_, K_, product_;
   Eigen::PartialPivLU<MatH> lu_;
   Basis basis_, rhs_;
   Eigen::HouseholderQR<Basis> qr_;  // dynamic size only (least_squares_solve)

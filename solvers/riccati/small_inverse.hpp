@@ -30,15 +30,16 @@ struct SmallInverseReport {
   double min_abs_pivot = 0.0;
   double max_abs_pivot = 0.0;
   double log_abs_determinant = 0.0;  ///< sum of log |pivot|
-  bool singular = false;             ///< a zero (or non-finite) pivot: the matrix is left partly overwritten
+  bool singular = false;             ///< a zero (or non-finite) pivot: the result is unspecified
   [[nodiscard]] double pivot_ratio() const { return max_abs_pivot > 0.0 ? min_abs_pivot / max_abs_pivot : 0.0; }
 };
 
-/// a <- a^-1 (a fixed-size square Eigen matrix).
-template <class Mat>
-SmallInverseReport invert_in_place(Mat& a) {
-  constexpr int kN = Mat::RowsAtCompileTime;
-  static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
+namespace detail {
+// Gauss–Jordan on row-major storage: the row interchanges, the pivot-row
+// scaling and the rank-1 updates all run along contiguous rows (on the
+// column-major 12 x 12 the strided row scaling alone was 5% of a sign solve).
+template <int kN>
+SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen::RowMajor>& a) {
   using Column = Eigen::Matrix<double, kN, 1>;
   using Row = Eigen::Matrix<double, 1, kN>;
   SmallInverseReport report;
@@ -84,6 +85,18 @@ SmallInverseReport invert_in_place(Mat& a) {
   // Undo the row interchanges as column interchanges, last first.
   for (int k = kN - 1; k >= 0; --k)
     if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));
+  return report;
+}
+}  // namespace detail
+
+/// a <- a^-1 (a fixed-size square Eigen matrix).
+template <class Mat>
+SmallInverseReport invert_in_place(Mat& a) {
+  constexpr int kN = Mat::RowsAtCompileTime;
+  static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
+  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> row_major = a;
+  const SmallInverseReport report = detail::invert_row_major_in_place<kN>(row_major);
+  if (!report.singular) a = row_major;
   return report;
 }
 
