@@ -8,9 +8,16 @@
 //   monte_carlo [--campaign FILE] [--runs N] [--threads N] [--shard K/N]
 //               [--resume] [--replay INDEX] [--quick] [--tf S] [--out DIR]
 //               [--controller sddre/<solver> | sdre | pd | smc]...
-//   monte_carlo merge [--out DIR] PART...   (PART: a shard's output dir)
+//   monte_carlo merge [--out DIR] [--partial] PART...   (PART: a shard's output dir)
+//
+// --resume with nothing to resume in OUT starts afresh (so a requeued Slurm
+// job can always pass it); a runs.csv without its campaign.json, or of
+// another campaign, is refused. merge refuses parts of different campaigns,
+// a run present in two parts (overlapping shards) and, unless --partial, a
+// missing run (a shard missing or unfinished).
 //
 // Exit codes: 0 done, 1 the run failed, 2 bad input (nothing written).
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +25,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -25,6 +35,7 @@
 #include "experiments/campaign/campaign_executor.hpp"
 #include "experiments/campaign/campaign_journal.hpp"
 #include "experiments/campaign/campaign_summary.hpp"
+#include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/output_files.hpp"
 
@@ -45,6 +56,7 @@ struct Options {
   bool no_plots = false;
   double progress_interval_s = 5.0;
   std::vector<fs::path> parts;  ///< merge
+  bool partial = false;         ///< merge: missing runs are a warning, not an error
 };
 
 /// Bad input: exit code 2, nothing written.
@@ -67,6 +79,18 @@ std::string read_text(const fs::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A run record read back (resume, merge) must be a run of this campaign;
+/// `where` names the file in the message.
+void check_record(const qe::Campaign& campaign, const qe::RunRecord& r, const std::string& where) {
+  if (r.case_index < 0 || r.case_index >= campaign.runs)
+    throw BadInput(where + " holds case " + std::to_string(r.case_index) + ", outside [0, " +
+                   std::to_string(campaign.runs) + ") of campaign " + campaign.name);
+  if (std::none_of(campaign.controllers.begin(), campaign.controllers.end(),
+                   [&](const qe::CampaignController& c) { return c.label == r.controller; }))
+    throw BadInput(where + " holds a run of controller \"" + r.controller + "\", which campaign " + campaign.name +
+                   " does not fly");
 }
 
 void finish(const qe::Campaign& campaign, std::vector<qe::RunRecord> records, const Options& o,
@@ -102,20 +126,37 @@ int replay(const qe::Campaign& campaign, const Options& o) {
   return 0;
 }
 
+/// The width of the terminal on stderr (80 when it cannot be told).
+unsigned terminal_columns() {
+  winsize size{};
+  if (ioctl(fileno(stderr), TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+  return 80;
+}
+
 int run(const qe::Campaign& campaign, const Options& o, const std::vector<std::string>& command_line) {
   const fs::path runs_file = o.out_dir / "runs.csv";
   const fs::path campaign_file = o.out_dir / "campaign.json";
   if (o.resume && fs::exists(campaign_file) && read_text(campaign_file) != campaign.resolved_json)
     throw BadInput("--resume: " + campaign_file.string() +
                    " is another campaign than this one (seed, runs, scenario or distributions differ)");
+  if (o.resume && fs::exists(runs_file) && !fs::exists(campaign_file))
+    throw BadInput("--resume: " + runs_file.string() + " has no " + campaign_file.string() +
+                   " beside it: cannot tell which campaign it belongs to");
+  if (o.resume && !fs::exists(runs_file))
+    std::cerr << "monte_carlo: --resume: nothing to resume in " << o.out_dir.string() << ", starting afresh\n";
   std::vector<qe::RunRecord> records;
   {
     if (o.resume && fs::exists(runs_file)) {  // validated before anything is written
+      std::set<std::pair<long, std::string>> seen;
       for (const auto& r : qe::read_resumable_runs(runs_file)) {
-        if (r.case_index < 0 || r.case_index >= campaign.runs || r.case_index % o.shard.count != o.shard.index)
+        check_record(campaign, r, "--resume: " + runs_file.string());
+        if (r.case_index % o.shard.count != o.shard.index)
           throw BadInput("--resume: " + runs_file.string() + " holds case " + std::to_string(r.case_index) +
                          ", which is not in shard " + std::to_string(o.shard.index) + "/" +
                          std::to_string(o.shard.count) + " of " + std::to_string(campaign.runs) + " runs");
+        if (!seen.emplace(r.case_index, r.controller).second)
+          throw BadInput("--resume: " + runs_file.string() + " holds case " + std::to_string(r.case_index) +
+                         " with controller " + r.controller + " twice");
       }
     }
     fs::create_directories(o.out_dir);
@@ -129,7 +170,8 @@ int run(const qe::Campaign& campaign, const Options& o, const std::vector<std::s
               << " cases x " << campaign.controllers.size() << " controllers; shard " << o.shard.index << "/"
               << o.shard.count << ": " << items.size() << " runs to fly (" << records.size() << " resumed) on "
               << o.threads << " threads\n";
-    const qe::ProgressOptions progress{&std::cerr, isatty(fileno(stderr)) == 1, o.progress_interval_s};
+    const qe::ProgressOptions progress{&std::cerr, isatty(fileno(stderr)) == 1, o.progress_interval_s,
+                                       terminal_columns()};
     std::vector<qe::RunRecord> flown = qe::execute_campaign(campaign, items, o.threads, journal, progress);
     records.insert(records.end(), flown.begin(), flown.end());
   }
@@ -140,10 +182,14 @@ int run(const qe::Campaign& campaign, const Options& o, const std::vector<std::s
 int merge(const Options& o, const std::vector<std::string>& command_line) {
   std::string resolved;
   std::vector<qe::RunRecord> records;
+  std::vector<std::size_t> record_part;  ///< index into o.parts of each record
   fs::path first;
   for (const auto& part : o.parts) {
     const fs::path dir = fs::is_directory(part) ? part : part.parent_path();
     const fs::path runs = fs::is_directory(part) ? part / "runs.csv" : part;
+    if (!fs::exists(dir / "campaign.json"))
+      throw BadInput("merge: " + part.string() + ": no campaign.json in " + dir.string() +
+                     " (not the --out directory of a monte_carlo run?)");
     const std::string text = read_text(dir / "campaign.json");
     if (resolved.empty()) resolved = text, first = dir;
     else if (text != resolved)
@@ -151,12 +197,29 @@ int merge(const Options& o, const std::vector<std::string>& command_line) {
                      (first / "campaign.json").string());
     const std::vector<qe::RunRecord> part_records = qe::read_runs_file(runs);
     records.insert(records.end(), part_records.begin(), part_records.end());
+    record_part.resize(records.size(), static_cast<std::size_t>(&part - o.parts.data()));
   }
   const qe::Campaign campaign = qe::parse_campaign(resolved, (first / "campaign.json").string(), first);
+  std::map<std::pair<long, std::string>, std::size_t> seen;  // (case, controller) -> part
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const qe::RunRecord& r = records[i];
+    const std::string part = o.parts[record_part[i]].string();
+    check_record(campaign, r, "merge: " + part);
+    const auto [at, fresh] = seen.emplace(std::pair{r.case_index, r.controller}, record_part[i]);
+    if (!fresh)
+      throw BadInput("merge: case " + std::to_string(r.case_index) + " with controller " + r.controller +
+                     " is in both " + o.parts[at->second].string() + " and " + part + " (overlapping shards?)");
+  }
   const std::size_t expected = static_cast<std::size_t>(campaign.runs) * campaign.controllers.size();
-  if (records.size() != expected)
-    std::cerr << "monte_carlo: merge: warning: " << records.size() << " of " << expected
-              << " runs present (a shard missing or unfinished?)\n";
+  if (records.size() != expected) {
+    const std::vector<qe::WorkItem> missing = qe::shard_items(campaign, qe::Shard{}, records);
+    const std::string what = std::to_string(missing.size()) + " of " + std::to_string(expected) +
+                             " runs missing, the first case " + std::to_string(missing.front().case_index) +
+                             " with controller " + campaign.controllers[missing.front().controller].label +
+                             " (a shard missing or unfinished?)";
+    if (!o.partial) throw BadInput("merge: " + what + "; --partial merges what is there");
+    std::cerr << "monte_carlo: merge: warning: " << what << "\n";
+  }
   qe::sort_records(campaign, records);
   fs::create_directories(o.out_dir);
   finish(campaign, std::move(records), o, command_line);
@@ -172,50 +235,52 @@ int main(int argc, char** argv) {
                "monte_carlo");
   app.add_option("--campaign", o.campaign_file, "campaign JSON file")->capture_default_str();
   app.add_option("--out", o.out_dir, "output directory")->capture_default_str();
-  app.add_option("--runs", o.overrides.runs, "number of cases (default: the campaign's)")->check(CLI::PositiveNumber);
-  app.add_option("--tf", o.overrides.tf_s, "final time, s (default: the scenario's)")->check(CLI::PositiveNumber);
+  app.add_option("--runs", o.overrides.runs, "number of cases (default: the campaign's)")
+      ->check(CLI::Range(1L, 100'000'000L));
+  app.add_option("--tf", o.overrides.tf_s, "final time, s (default: the scenario's)");
   app.add_option("--threads", o.threads, "worker threads")->capture_default_str()->check(CLI::Range(1u, 4096u));
   app.add_option("--shard", o.shard_text, "K/N: fly cases K, K+N, K+2N, ... (merge the parts with `merge`)");
   app.add_flag("--resume", o.resume, "continue OUT/runs.csv: skip the runs it holds");
-  app.add_option("--replay", o.replay, "fly case INDEX alone, print its rows, write OUT/replay_INDEX/")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--replay", o.replay, "fly case INDEX alone, print its rows, write OUT/replay_INDEX/");
   app.add_option("--controller", o.overrides.controllers,
                  "fly only this controller (repeatable): sddre/<solver>, sddre, sdre, pd, smc");
   app.add_flag("--quick", o.overrides.quick, "250 Hz control, 50 Hz log (CI)");
   app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
   app.add_option("--progress-interval", o.progress_interval_s, "seconds between progress lines (not a terminal)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str();
   CLI::App* merge_command = app.add_subcommand("merge", "combine shard outputs into the campaign's result");
   merge_command->add_option("parts", o.parts, "shard output directories (or their runs.csv)")->required()->check(CLI::ExistingPath);
   merge_command->add_option("--out", o.out_dir, "output directory")->capture_default_str();
   merge_command->add_flag("--no-plots", o.no_plots, "do not run gnuplot");
+  merge_command->add_flag("--partial", o.partial, "merge even when runs are missing (a warning, not an error)");
   app.footer("A campaign names its controllers and SDDRE solvers in its keys \"controllers\" and \"sddre_solvers\""
              " (experiments/campaigns/README.md).\n" +
              qe::registered_plugins_help());
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "monte_carlo: " << e.what() << "\n(run with --help for the options)\n";
-    return 2;
-  }
+  if (auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "monte_carlo", o.out_dir, std::cout, std::cerr))
+    return *exit_code;
   const std::vector<std::string> command_line(argv, argv + argc);
   qe::Campaign campaign;
   try {
+    constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+    for (const std::string& problem : {app.count("--tf") ? qe::check_number("--tf", o.overrides.tf_s, 1e-9, kUnbounded)
+                                                         : std::string(),
+                                       qe::check_number("--progress-interval", o.progress_interval_s, 1e-3, kUnbounded)})
+      if (!problem.empty()) throw BadInput(problem);
     if (merge_command->parsed()) return merge(o, command_line);
-    if (!o.shard_text.empty()) o.shard = parse_shard(o.shard_text);
-    if (o.replay >= 0 && (o.resume || !o.shard_text.empty())) throw BadInput("--replay runs one case: no --resume, no --shard");
+    if (app.count("--replay") && o.replay < 0)
+      throw BadInput("--replay: must be a case index >= 0, got " + std::to_string(o.replay));
+    const bool sharded = app.count("--shard") > 0;  // an empty value is given, and malformed
+    if (sharded) o.shard = parse_shard(o.shard_text);
+    if (o.replay >= 0 && (o.resume || sharded)) throw BadInput("--replay runs one case: no --resume, no --shard");
     campaign = qe::load_campaign(o.campaign_file, o.overrides);
     if (o.replay >= 0) return replay(campaign, o);
     return run(campaign, o, command_line);
   } catch (const BadInput& e) {
     std::cerr << "monte_carlo: " << e.what() << "\n";
-    return 2;
+    return qe::kExitBadInput;
   } catch (const qe::ScenarioError& e) {
     std::cerr << "monte_carlo: " << e.what() << "\n";
-    return 2;
+    return qe::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "monte_carlo: run failed: " << e.what() << "\n";
     return 1;

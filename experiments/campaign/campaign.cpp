@@ -20,6 +20,7 @@ namespace {
 using nlohmann::json;
 
 std::string read_text(const std::filesystem::path& path, std::string_view what) {
+  if (std::filesystem::is_directory(path)) throw ScenarioError(std::string(what) + " " + path.string() + ": is a directory");
   std::ifstream in(path);
   if (!in) throw ScenarioError(std::string(what) + " " + path.string() + ": cannot be read");
   std::stringstream text;
@@ -111,6 +112,8 @@ void select_controllers(json& root, const std::vector<std::string>& labels) {
   json names = json::array();
   json sddre_solvers = json::array();
   bool all_sddre_solvers = false;
+  for (auto label = labels.begin(); label != labels.end(); ++label)
+    if (std::find(labels.begin(), label, *label) != label) throw ScenarioError("--controller " + *label + ": given twice");
   for (const auto& label : labels) {
     const bool sddre = label == "sddre" || label.rfind("sddre/", 0) == 0;
     if (sddre && std::find(names.begin(), names.end(), "sddre") == names.end()) names.push_back("sddre");

@@ -20,16 +20,20 @@ import subprocess
 import sys
 import tempfile
 
+import monte_carlo_cases
+
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REGULATION = os.path.join(SOURCE, 'experiments', 'scenarios', 'regulation.json')
+STANDARD = os.path.join(SOURCE, 'experiments', 'campaigns', 'standard.json')
 
 
-def edited(path_value_pairs=(), delete=(), text=None):
-    """A scenario: regulation.json with keys set (JSON pointer-ish 'a/b/0') or deleted; or raw text."""
+def edited(path_value_pairs=(), delete=(), text=None, base=REGULATION):
+    """A scenario (or with base=STANDARD a campaign): the base file with keys set (JSON pointer-ish 'a/b/0') or
+    deleted; or raw text."""
     def make():
         if text is not None:
             return text
-        with open(REGULATION) as f:
+        with open(base) as f:
             s = json.load(f)
         for path, value in path_value_pairs:
             *parents, last = path.split('/')
@@ -67,14 +71,16 @@ def riccati(extra, files=None, solver='backward-rk4', horizon='1', replace=None)
     return args + extra, dict(GOOD, **(files or {}))
 
 
-# (class, binary, args, files {name: text}, scenario maker or None, expected excerpt)
-# @TMP@ is a fresh directory; @SCENARIO@ the written scenario; @OUT@ the --out path
-# that must not appear.
+# (class, binary, args, files {name: text or f(tmp) -> text}, scenario maker or None, expected excerpt,
+#  setup [args of the same binary, run first; must succeed])
+# @TMP@ is a fresh directory; @SCENARIO@ the written scenario (or campaign). Files are written after the setup
+# runs (so they can edit what a setup run wrote); then everything below @TMP@ is snapshotted and must be
+# unchanged after the case ran.
 CASES = []
 
 
-def case(cls, binary, args, excerpt, files=None, scenario=None):
-    CASES.append((cls, binary, args, files or {}, scenario, excerpt))
+def case(cls, binary, args, excerpt, files=None, scenario=None, setup=()):
+    CASES.append((cls, binary, args, files or {}, scenario, excerpt, list(setup)))
 
 
 # ---- command-line flags of the scenario experiments (shared plumbing) ----
@@ -207,16 +213,39 @@ for cls, replace, extra_files, excerpt in MATRIX_CASES:
     args, files = riccati(extra_args, files=extra_files, replace=replace)
     case(cls, 'riccati_solve', args, excerpt, files)
 
+# ---- monte_carlo: flags, --resume, merge, campaign files (monte_carlo_cases.py) ----
+monte_carlo_cases.add(case, edited, STANDARD, REGULATION)
+
 EXPERIMENTS_WITH_OUT_DIR = {'regulation', 'cobra', 'ambiguities', 'riccati_accuracy', 'integrator_study',
-                            'closed_loop_matrix'}
+                            'closed_loop_matrix', 'monte_carlo'}
 
 
-def run_case(bin_dir, cls, binary, args, files, scenario, excerpt):
+def snapshot(top):
+    """Every directory and file below top, with the files' contents."""
+    found = {}
+    for root, dirs, names in os.walk(top):
+        for d in dirs:
+            found[os.path.relpath(os.path.join(root, d), top) + '/'] = b''
+        for n in names:
+            with open(os.path.join(root, n), 'rb') as f:
+                found[os.path.relpath(os.path.join(root, n), top)] = f.read()
+    return found
+
+
+def run_case(bin_dir, cls, binary, args, files, scenario, excerpt, setup):
     """Runs one case; returns (table row, problems)."""
     with tempfile.TemporaryDirectory(prefix='qsddre_bad_input_') as tmp:
+        problems = []
+        for setup_args in setup:
+            done = subprocess.run([os.path.join(bin_dir, binary)] + [a.replace('@TMP@', tmp) for a in setup_args],
+                                  capture_output=True, text=True, timeout=300)
+            if done.returncode != 0:
+                problems.append('setup %s: exit code %d: %s' % (' '.join(setup_args), done.returncode, done.stderr))
         for name, text in files.items():
+            os.makedirs(os.path.dirname(os.path.join(tmp, name)), exist_ok=True)
+            contents = text(tmp) if callable(text) else text  # before open() truncates what it reads
             with open(os.path.join(tmp, name), 'w') as f:
-                f.write(text)
+                f.write(contents)
         scenario_path = os.path.join(tmp, 'scenario.json')
         if scenario is not None:
             with open(scenario_path, 'w') as f:
@@ -227,16 +256,23 @@ def run_case(bin_dir, cls, binary, args, files, scenario, excerpt):
             full = ['--out', out_path] + full
         if binary == 'riccati_solve' and '--out' not in args:
             out_path = os.path.join(tmp, 'k.txt')  # nothing may create it either
-        before = sorted(os.listdir(tmp))
-        proc = subprocess.run([os.path.join(bin_dir, binary)] + full, capture_output=True, text=True, timeout=120)
-        problems = []
+        before = snapshot(tmp)
+        try:
+            proc = subprocess.run([os.path.join(bin_dir, binary)] + full, capture_output=True, text=True, timeout=60)
+        except subprocess.TimeoutExpired as e:  # it started the work instead of refusing
+            proc = subprocess.CompletedProcess(e.cmd, -9, e.stdout or '', e.stderr or '')
+            proc.stdout = proc.stdout.decode() if isinstance(proc.stdout, bytes) else proc.stdout
+            proc.stderr = proc.stderr.decode() if isinstance(proc.stderr, bytes) else proc.stderr
+            problems.append('timed out after 60 s: it started working')
         if proc.returncode != 2:
             problems.append('exit code %d, expected 2' % proc.returncode)
         if proc.stdout.strip():
             problems.append('stdout not empty: ' + proc.stdout[:200])
-        if os.path.exists(out_path) or sorted(os.listdir(tmp)) != before:
-            problems.append('wrote output: ' + ', '.join(sorted(set(os.listdir(tmp)) - set(before))))
-        lines = [l for l in proc.stderr.splitlines() if excerpt in l]
+        after = snapshot(tmp)
+        if os.path.exists(out_path) or after != before:
+            problems.append('wrote output: ' + ', '.join(sorted(k for k in set(before) | set(after)
+                                                                 if before.get(k) != after.get(k))))
+        lines = [l for l in proc.stderr.splitlines() if excerpt.replace('<tmp>', tmp) in l]
         if not lines:
             problems.append('stderr lacks %r:\n%s' % (excerpt, proc.stderr))
         message = lines[0] if lines else proc.stderr.strip().splitlines()[0] if proc.stderr.strip() else ''
@@ -260,7 +296,11 @@ regenerate with `python3 tests/bad_input/bad_input_table.py --bin build/<preset>
 on stderr, nothing on stdout and nothing written (neither `--out` nor any other
 file). Scenario cases edit `experiments/scenarios/regulation.json` (cobra:
 adds the key); matrix cases replace one file of the scalar problem a = b = q =
-r = 1. `<tmp>` is a fresh temporary directory, `<scenario>` the edited scenario.
+r = 1. Campaign cases (`monte_carlo`) edit `experiments/campaigns/standard.json`;
+cases "after ..." first run a tiny campaign for real (flown with `pd`, 0.05 s)
+to have a journal or a shard to resume or merge, and nothing below `<tmp>`
+may change after that. `<tmp>` is a fresh temporary directory, `<scenario>`
+the edited scenario or campaign.
 
 | class of bad input | binary | arguments | exit | message (excerpt: the line naming the problem) |
 | --- | --- | --- | --- | --- |
@@ -275,11 +315,11 @@ def main():
     mode.add_argument('--write', help='write the table here')
     a = parser.parse_args()
     rows, failures = [], []
-    for cls, binary, args, files, scenario, excerpt in CASES:
+    for cls, binary, args, files, scenario, excerpt, setup in CASES:
         if not os.path.exists(os.path.join(a.bin, binary)):
             failures.append('%s: binary %s not built' % (cls, binary))
             continue
-        row, problems = run_case(a.bin, cls, binary, args, files, scenario, excerpt)
+        row, problems = run_case(a.bin, cls, binary, args, files, scenario, excerpt, setup)
         rows.append(row)
         for p in problems:
             failures.append('%s (%s %s): %s' % (cls, binary, ' '.join(args), p))

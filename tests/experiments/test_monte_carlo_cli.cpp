@@ -1,9 +1,10 @@
 // monte_carlo end to end on a CTest-sized campaign (the standard campaign,
 // 6 cases x 5 controllers, 0.3 s at 250 Hz): the result does not depend on the thread
 // count; --replay INDEX prints exactly its rows of the full campaign; shards
-// merged give byte-identical runs.csv and table.csv; --resume after a killed
-// run (truncated last line) gives the same files; bad input exits 2 naming
-// the key and writes nothing.
+// merged give byte-identical runs.csv and table.csv (a missing shard only
+// with --partial); --resume after a killed run (truncated last line) gives
+// the same files, with nothing to resume it starts afresh; bad input exits 2
+// naming the key and writes nothing. A real SIGKILL: test_monte_carlo_process.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -119,6 +120,14 @@ TEST_F(MonteCarloCli, ShardsMergedEqualTheUnshardedRun) {
   EXPECT_EQ(run("merge --out " + path("bad_merge") + " " + path("shard0") + " " + path("other")), 2);
   EXPECT_NE(err_.find("another campaign"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(dir_ / "bad_merge"));
+  // A missing shard is refused unless --partial, which merges what is there.
+  EXPECT_EQ(run("merge --no-plots --out " + path("bad_merge") + " " + path("shard0")), 2);
+  EXPECT_NE(err_.find("20 of 30 runs missing, the first case 1 with controller sddre/lyapunov-negative"),
+            std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(dir_ / "bad_merge"));
+  ASSERT_EQ(run("merge --partial --no-plots --out " + path("partial") + " " + path("shard0")), 0) << err_;
+  EXPECT_NE(err_.find("warning: 20 of 30 runs missing"), std::string::npos) << err_;
+  EXPECT_EQ(file("partial", "runs.csv"), file("shard0", "runs.csv"));  // cases 0 and 3, sorted either way
 }
 
 TEST_F(MonteCarloCli, ResumeAfterAKilledRunEqualsTheFullRun) {
@@ -138,6 +147,10 @@ TEST_F(MonteCarloCli, ResumeAfterAKilledRunEqualsTheFullRun) {
   EXPECT_EQ(run("--runs 7 --quick --tf 0.3 --no-plots --resume --out " + path("resumed")), 2);
   EXPECT_NE(err_.find("another campaign"), std::string::npos) << err_;
   EXPECT_EQ(file("resumed", "runs.csv"), full);
+  // --resume with nothing to resume starts afresh (a requeued job can always pass it).
+  ASSERT_EQ(run(kCampaign + " --resume --out " + path("fresh")), 0) << err_;
+  EXPECT_NE(err_.find("nothing to resume"), std::string::npos) << err_;
+  EXPECT_EQ(file("fresh", "runs.csv"), full);
 }
 
 TEST_F(MonteCarloCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
