@@ -65,22 +65,46 @@ class ProgressReporter {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
     const double left = rate > 0.0 ? static_cast<double>(total_ - done) / rate : -1.0;
-    char stats[128];
-    std::snprintf(stats, sizeof stats, "%zu/%zu runs  %.2f runs/s  elapsed %s  left %s", done, total_, rate,
-                  duration_text(elapsed).c_str(), duration_text(left).c_str());
+    const std::string stats = stats_text(done, rate, duration_text(elapsed), duration_text(left));
     std::ostream& os = *options_.stream;
     if (options_.terminal) {
-      constexpr int kWidth = 30;
-      const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
-      os << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-         << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << stats << (final ? "\n" : "")
-         << std::flush;
+      os << "\r" << bar_line(done, stats) << (final ? "\n" : "") << std::flush;
     } else {
       os << "monte_carlo: " << stats << "\n" << std::flush;
     }
   }
 
+  std::string stats_text(std::size_t done, double rate, const std::string& elapsed, const std::string& left) const {
+    char stats[160];
+    std::snprintf(stats, sizeof stats, "%zu/%zu runs  %.2f runs/s  elapsed %s  left %s", done, total_, rate,
+                  elapsed.c_str(), left.c_str());
+    return stats;
+  }
+
+  /// "[####......] stats", at most terminal_columns - 1 characters (a line
+  /// filling the last column would wrap on some terminals and the carriage
+  /// return would then redraw only its second half), padded with spaces to
+  /// cover a longer previous draw. The bar's width is fixed by the longest
+  /// stats a run is likely to show, so it does not jump as the numbers grow.
+  std::string bar_line(std::size_t done, const std::string& stats) {
+    constexpr std::size_t kMaxBar = 30, kMinBar = 5;
+    const std::size_t room = options_.terminal_columns > 1 ? options_.terminal_columns - 1 : 1;
+    const std::size_t longest = stats_text(total_, 9999.99, "99h59m", "99h59m").size();
+    std::string line;
+    if (room >= longest + kMinBar + 3) {
+      const std::size_t width = std::min(kMaxBar, room - longest - 3);
+      const std::size_t filled = total_ ? width * done / total_ : width;
+      line = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "] ";
+    }
+    line = (line + stats).substr(0, room);
+    const std::size_t length = line.size();
+    if (length < drawn_) line += std::string(drawn_ - length, ' ');
+    drawn_ = length;
+    return line;
+  }
+
   ProgressOptions options_;
+  std::size_t drawn_ = 0;  ///< length of the last bar drawn
   std::size_t total_;
   const std::atomic<std::size_t>& done_;
   Clock::time_point start_;

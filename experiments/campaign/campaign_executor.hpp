@@ -9,8 +9,11 @@
 // controller), so N machines (a Slurm array, GNU parallel) share a campaign
 // and `monte_carlo merge` joins their parts.
 //
-// Progress on a stream: a bar with rate and time left, redrawn a few times
-// a second, when it is a terminal; otherwise a plain line every few seconds.
+// Progress on a stream: a bar with rate and time left, redrawn in place (a
+// carriage return, then spaces over what a longer previous draw left) four
+// times a second and fitted to the terminal's width, when it is a terminal;
+// otherwise a plain line every few seconds. Both end with a final state
+// (DONE/TOTAL) and a newline.
 
 #include <cstddef>
 #include <iosfwd>
@@ -41,6 +44,7 @@ struct ProgressOptions {
   std::ostream* stream = nullptr;  ///< none when null
   bool terminal = false;           ///< bar (true) or lines (false)
   double line_interval_s = 5.0;    ///< non-terminal: seconds between lines
+  unsigned terminal_columns = 80;  ///< terminal: the bar's line stays shorter than this
 };
 
 /// Flies every item on `threads` threads (>= 1), appending each record to

@@ -38,4 +38,7 @@ if(TARGET monte_carlo)
   target_compile_definitions(test_monte_carlo_cli PRIVATE QSDDRE_MONTE_CARLO="$<TARGET_FILE:monte_carlo>"
     QSDDRE_CAMPAIGN_DIR="${PROJECT_SOURCE_DIR}/experiments/campaigns")
   add_dependencies(test_monte_carlo_cli monte_carlo)
+  qsddre_add_test(test_monte_carlo_process SOURCES test_monte_carlo_process.cpp LIBS util)
+  target_compile_definitions(test_monte_carlo_process PRIVATE QSDDRE_MONTE_CARLO="$<TARGET_FILE:monte_carlo>")
+  add_dependencies(test_monte_carlo_process monte_carlo)
 endif()
