@@ -194,9 +194,11 @@ void expect_consistent(const Report& r) {
   if (r.done == 0) return;
   EXPECT_GT(r.rate, 0.0);
   ASSERT_GE(r.left_s, 0);
-  // 1 s: left is rounded to whole seconds; 1 %: the rate is rounded to 2 decimals.
-  EXPECT_NEAR(static_cast<double>(r.left_s), static_cast<double>(r.total - r.done) / r.rate,
-              1.0 + 0.01 * static_cast<double>(r.total - r.done) / r.rate);
+  // Left is rounded to whole seconds (up to 0.5 s off; 1 s allowed), and the
+  // rate shown to 2 decimals (+-0.005, so left recomputed from it is off by up
+  // to left * 0.005 / rate).
+  const double left_s = static_cast<double>(r.total - r.done) / r.rate;
+  EXPECT_NEAR(static_cast<double>(r.left_s), left_s, 1.0 + left_s * 0.005 / r.rate);
 }
 
 constexpr long kProgressRuns = 60;  // about 1.5 s of work in release: several redraws
