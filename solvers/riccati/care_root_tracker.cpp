@@ -27,7 +27,11 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
   }
   const bool stabilizing = options_.root == RootSign::Stabilizing;
   candidate_ = stabilizing ? sign_.stabilizing() : sign_.anti_stabilizing();
-  other_ = stabilizing ? sign_.anti_stabilizing() : sign_.stabilizing();
+  // (X- - X+)^-1 for the stabilising root, (X+ - X-)^-1 for the anti-stabilising one
+  if (stabilizing)
+    root_gap_inverse_ = -sign_.inverse_root_gap();
+  else
+    root_gap_inverse_ = sign_.inverse_root_gap();
   have_other_ = true;
   CareReport report;
   report.iterations = sign.iterations;

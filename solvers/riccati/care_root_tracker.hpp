@@ -3,7 +3,7 @@
 // piece the closed-form and steady-state solvers share.
 //
 // CareMethod::SignFunction (default): both roots from one sign function of
-// the Hamiltonian (care_sign.hpp); other_root() is then available too. When
+// the Hamiltonian (care_sign.hpp); root_gap_inverse() is then available too. When
 // the sign iteration fails or is inaccurate, the Schur method decides
 // (report.fell_back) and only the requested root is known.
 // CareMethod::Schur: ordered Schur method for every new problem.
@@ -37,9 +37,10 @@ class CareRootTracker {
   /// root is root(); on failure the previous state is forgotten.
   CareReport solve(const Problem& problem, const MatN& S);
   [[nodiscard]] const MatN& root() const { return root_; }
-  /// The opposite root (anti-stabilising if root() is stabilising), when the
-  /// last successful solve found it (sign method); otherwise nullptr.
-  [[nodiscard]] const MatN* other_root() const { return have_other_ ? &other_ : nullptr; }
+  /// (K_other - K_ss)^-1 with K_other the opposite root, i.e. E of Eq. (22),
+  /// when the last successful solve found it (sign method: read off the sign
+  /// function, care_sign.hpp); otherwise nullptr.
+  [[nodiscard]] const MatN* root_gap_inverse() const { return have_other_ ? &root_gap_inverse_ : nullptr; }
   void reset() { have_root_ = false; }
 
  private:
@@ -52,7 +53,7 @@ class CareRootTracker {
   SignFunctionCare<N> sign_;
   bool have_root_ = false;
   bool have_other_ = false;
-  MatN root_, other_, candidate_;
+  MatN root_, root_gap_inverse_, candidate_;
   Eigen::Matrix<double, N, N> last_A_, last_Q_;
   Eigen::Matrix<double, N, M> last_B_;
   Eigen::Matrix<double, M, M> last_R_;

@@ -22,6 +22,10 @@ constexpr double kSchulzBall = 0.25;
 constexpr double kQuadraticRegime = 1e-8;
 // Relative Newton step below which Z is tested for the Newton–Schulz ball.
 constexpr double kTryNewtonSchulz = 0.3;
+// Residual up to which the roots from W12 alone are kept: the level the
+// least-squares extraction reaches on well-conditioned problems (~1e-15 on
+// the quadrotor subsystems); above it the least-squares extraction is run.
+constexpr double kFastExtractionResidual = 1e-13;
 
 }  // namespace
 
@@ -129,6 +133,30 @@ double SignFunctionCare<N>::extract_root(double s, MatN& X) {
   return conditioning;
 }
 
+// Both roots from W11 and W12 (see care_sign.hpp); returns the Frobenius
+// rcond of W12, 0 if W12 is singular (the roots are then unspecified).
+template <int N>
+double SignFunctionCare<N>::extract_roots_from_top_blocks(const CareOptions& options) {
+  const auto n = stabilizing_.rows();
+  work_ = Z_.topRightCorner(n, n);
+  if (invert_with_pivots(work_, w12_inverse_, lu_top_).singular) return 0.0;
+  const double condition = work_.norm() * w12_inverse_.norm();
+  const double rcond = std::isfinite(condition) && condition > 0.0 ? 1.0 / condition : 0.0;
+  if (!(rcond >= options.min_rcond_u11)) return rcond;
+  residual_ = Z_.topLeftCorner(n, n);
+  residual_.diagonal().array() += 1.0;
+  multiply(work_, w12_inverse_, residual_);  // W12^-1 (W11 + I)
+  stabilizing_ = -0.5 * (work_ + work_.transpose());
+  anti_stabilizing_ = stabilizing_ + (w12_inverse_ + w12_inverse_.transpose());
+  return rcond;
+}
+
+template <int N>
+void SignFunctionCare<N>::compute_residuals(const MatN& A, const MatN& S, const MatN& Q, SignCareReport& report) {
+  report.stabilizing_relative_residual = care_relative_residual(A, S, Q, stabilizing_, work_, residual_);
+  report.anti_stabilizing_relative_residual = care_relative_residual(A, S, Q, anti_stabilizing_, work_, residual_);
+}
+
 template <int N>
 SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options) {
   const auto n = A.rows();
@@ -146,7 +174,21 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   Z_.bottomRightCorner(n, n) = -A.transpose();
   SignCareReport report;
   if (!iterate_sign(report, options)) return report;
-  report.basis_conditioning = std::min(extract_root(+1.0, stabilizing_), extract_root(-1.0, anti_stabilizing_));
+  inverse_root_gap_.resize(n, n);
+  inverse_root_gap_ = -0.25 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
+  report.basis_conditioning = extract_roots_from_top_blocks(options);
+  bool accepted = report.basis_conditioning >= options.min_rcond_u11 && stabilizing_.allFinite() &&
+                  anti_stabilizing_.allFinite();
+  if (accepted) {
+    compute_residuals(A, S, Q, report);
+    accepted = std::max(report.stabilizing_relative_residual, report.anti_stabilizing_relative_residual) <=
+               kFastExtractionResidual;
+  }
+  if (!accepted) {  // least squares on the full bases
+    report.least_squares_extraction = true;
+    report.basis_conditioning = std::min(extract_root(+1.0, stabilizing_), extract_root(-1.0, anti_stabilizing_));
+    compute_residuals(A, S, Q, report);
+  }
   if (!(report.basis_conditioning >= options.min_rcond_u11) || !stabilizing_.allFinite() ||
       !anti_stabilizing_.allFinite()) {
     report.status = RiccatiStatus::NoStabilizingSolution;
@@ -154,13 +196,10 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
                      format_number(report.basis_conditioning) + "): one of the two roots does not exist";
     return report;
   }
-  const MatN* roots[] = {&stabilizing_, &anti_stabilizing_};
-  double* residuals[] = {&report.stabilizing_relative_residual, &report.anti_stabilizing_relative_residual};
-  for (int i = 0; i < 2; ++i) {
-    *residuals[i] = care_relative_residual(A, S, Q, *roots[i], work_, residual_);
-    if (report.ok() && !(*residuals[i] <= options.max_relative_residual)) {
+  for (const double* residual : {&report.stabilizing_relative_residual, &report.anti_stabilizing_relative_residual}) {
+    if (report.ok() && !(*residual <= options.max_relative_residual)) {
       report.status = RiccatiStatus::InaccurateResult;
-      report.message = "sign-function CARE roots: relative residual " + format_number(*residuals[i]) + " exceeds " +
+      report.message = "sign-function CARE roots: relative residual " + format_number(*residual) + " exceeds " +
                        format_number(options.max_relative_residual) + " (basis conditioning " +
                        format_number(report.basis_conditioning) + ")";
     }

@@ -10,6 +10,17 @@
 //
 //     [W12; W22 + I] X+ = -[W11 + I; W21],   [W12; W22 - I] X- = -[W11 - I; W21].
 //
+// Usually the top block alone suffices: with T = [[I, I], [X+, X-]],
+// W = T diag(-I, I) T^-1 gives W12 = -2 (X+ - X-)^-1 and
+// W11 = -I + 2 (X+ - X-)^-1 X+, so
+//
+//     X+ = -W12^-1 (W11 + I),   X- = X+ + 2 W12^-1,   (X+ - X-)^-1 = -W12 / 2,
+//
+// one 6 x 6 inverse for both roots. Used when W12 is well conditioned and both
+// residuals reach the level of the least-squares extraction
+// (kFastExtractionResidual in care_sign.cpp); otherwise the least-squares
+// extraction decides. (X+ - X-)^-1 = -W12 / 2 needs no inverse at all.
+//
 // W by Newton's iteration Z <- (c Z + Z^-1 / c) / 2 with determinant scaling
 // c = |det Z|^(-1/2n) while far from convergence, then the inverse-free
 // Newton–Schulz iteration Z <- Z (3 I - Z^2) / 2 once ||Z^2 - I||_1 < 1/4
@@ -50,9 +61,13 @@ struct SignCareReport {
   int iterations = 0;  ///< Newton plus Newton–Schulz steps
   double stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
   double anti_stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
-  /// min over both least-squares bases of min|r_ii| / max|r_ii| of their R factor
-  /// (a cheap conditioning signal of the inverted bases, not an rcond estimate).
+  /// Conditioning of the basis the roots were extracted from: the Frobenius
+  /// rcond of W12 (top-block extraction), or min over both least-squares bases
+  /// of min|r_ii| / max|r_ii| of their R factor (a cheap signal, not an rcond estimate).
   double basis_conditioning = std::numeric_limits<double>::quiet_NaN();
+  /// true if the top-block extraction was not accurate enough (or W12 was
+  /// ill-conditioned) and the roots come from the least-squares extraction
+  bool least_squares_extraction = false;
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
 };
 
@@ -68,12 +83,16 @@ class SignFunctionCare {
   SignCareReport solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options);
   [[nodiscard]] const MatN& stabilizing() const { return stabilizing_; }
   [[nodiscard]] const MatN& anti_stabilizing() const { return anti_stabilizing_; }
+  /// (X+ - X-)^-1 = -W12 / 2 (symmetrised): read off the sign function, no inverse.
+  [[nodiscard]] const MatN& inverse_root_gap() const { return inverse_root_gap_; }
 
  private:
   bool iterate_sign(SignCareReport& report, const CareOptions& options);
   double square_minus_identity();
   double newton_schulz_step();
   double extract_root(double sign_of_root, MatN& X);
+  double extract_roots_from_top_blocks(const CareOptions& options);
+  void compute_residuals(const MatN& A, const MatN& S, const MatN& Q, SignCareReport& report);
 
   MatH Z_, Z_next_;
   // Hamiltonian blocks of Z = [[E, F], [G, -E^T]] (F, G symmetric) and of the
@@ -82,7 +101,8 @@ class SignFunctionCare {
   Eigen::PartialPivLU<MatH> lu_;
   Basis basis_, rhs_;
   Eigen::HouseholderQR<Basis> qr_;  // dynamic size only (least_squares_solve)
-  MatN stabilizing_, anti_stabilizing_, work_, residual_;
+  Eigen::PartialPivLU<MatN> lu_top_;  // dynamic size only (invert_with_pivots)
+  MatN stabilizing_, anti_stabilizing_, inverse_root_gap_, w12_inverse_, work_, residual_;
 };
 
 extern template class SignFunctionCare<Eigen::Dynamic>;

@@ -53,9 +53,9 @@ template <int N, int M>
 bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
   schur_coordinates_ = root_ == RootSign::Stabilizing;
   bool have_e = false;
-  if (const MatN* other_root = tracker_.other_root()) {
-    work_ = *other_root - K_ss_;  // D with Acl^T D + D Acl - D S D = 0, E = D^-1
-    have_e = reciprocal_condition(work_, E_, lu_) >= 1e3 * kUnitRoundoff;
+  if (const MatN* root_gap_inverse = tracker_.root_gap_inverse()) {
+    E_ = *root_gap_inverse;  // (K_other - K_ss)^-1 from the sign function
+    have_e = true;
   }
   if (!have_e || schur_coordinates_) {
     work_ = -exponent_;  // Acl

@@ -13,10 +13,11 @@
 // neglected state dependence).
 //
 // How E is found: with the sign-function CARE method (default) both roots are
-// known and E = (K_other - K_ss)^-1 exactly (see care_sign.hpp: D = K_other -
-// K_ss solves Acl^T D + D Acl - D S D = 0, i.e. D^-1 solves Eq. 22), so no
-// Schur form of Acl and no Lyapunov solve is needed for the negative root.
-// Otherwise (Schur or Newton method, or K_other - K_ss singular) Eq. (22) is
+// known and E = (K_other - K_ss)^-1 exactly (D = K_other - K_ss solves
+// Acl^T D + D Acl - D S D = 0, i.e. D^-1 solves Eq. 22); the sign function
+// W gives it without an inverse, E = -+W12 / 2 (care_sign.hpp), so no Schur
+// form of Acl and no Lyapunov solve is needed for the negative root.
+// Otherwise (Schur or Newton method) Eq. (22) is
 // solved by Bartels–Stewart. The positive root evaluates Eq. (21) in the
 // Schur coordinates of Acl (see solve_equation_22). Everything that does not depend on tau (K_ss, Acl, E,
 // D = Pf - E and their norms) is cached, so a new horizon on the same

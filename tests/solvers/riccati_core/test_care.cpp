@@ -637,6 +637,46 @@ TEST(CareSign, FixedSizeQuadrotorRootsMatchAndConvergeQuickly) {
   }
 }
 
+// Both extraction routes against the analytic roots: the top-block formulas
+// (X+ = -W12^-1 (W11 + I), X- = X+ + 2 W12^-1) on a well-conditioned problem,
+// and the least-squares route when W12 = -2 (X+ - X-)^-1 is ill-conditioned:
+// the second mode is nearly uncontrollable (s = weak_input), so X+ - X- ~
+// 2 |a| / s there. Two scalar CAREs 2 a x - s x^2 + q = 0, rotated by an
+// orthogonal U so that nothing is diagonal: X = U diag(x) U^T.
+TEST(CareSign, TopBlockAndLeastSquaresExtractionBothGiveTheTrueRoots) {
+  const double angle = 0.7;
+  MatrixXd U(2, 2);
+  U << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  for (const double weak_input : {1.0, 1e-4, 1e-6, 1e-8}) {
+    const Eigen::Vector2d a(0.5, -1.0), s(1.0, weak_input), q(2.0, 1.0);
+    const MatrixXd A = U * a.asDiagonal() * U.transpose();
+    const MatrixXd S = U * s.asDiagonal() * U.transpose();
+    const MatrixXd Q = U * q.asDiagonal() * U.transpose();
+    SignFunctionCare<Eigen::Dynamic> sign;
+    const auto report = sign.solve(A, S, Q, CareOptions{});
+    ASSERT_TRUE(report.ok()) << weak_input << ": " << report.message;
+    Eigen::Vector2d x_plus, x_minus;
+    for (int i = 0; i < 2; ++i) {  // the roots without cancellation
+      const double root = std::sqrt(a(i) * a(i) + s(i) * q(i));
+      x_plus(i) = a(i) > 0.0 ? (a(i) + root) / s(i) : q(i) / (root - a(i));
+      x_minus(i) = a(i) > 0.0 ? -q(i) / (root + a(i)) : (a(i) - root) / s(i);
+    }
+    const MatrixXd X_plus = U * x_plus.asDiagonal() * U.transpose();
+    const MatrixXd X_minus = U * x_minus.asDiagonal() * U.transpose();
+    // Top-block route when W12 is well conditioned; least squares otherwise
+    // (the top-block X+ had error 7e-13 / 5e-11 / 3e-9 at s = 1e-4 / 1e-6 / 1e-8).
+    EXPECT_EQ(report.least_squares_extraction, weak_input < 1e-2) << weak_input;
+    // X+ is well conditioned in every case: rounding level (observed <= 7e-16).
+    EXPECT_LE((sign.stabilizing() - X_plus).norm() / X_plus.norm(), 1e-14) << weak_input;
+    // X- has a mode of size 2 / s: its conditioning grows like 1 / s (observed 2e-13 at 1e-4, 1.3e-9 at 1e-8).
+    EXPECT_LE((sign.anti_stabilizing() - X_minus).norm() / X_minus.norm(), 1e2 * 2.2e-16 / weak_input) << weak_input;
+    // (X+ - X-)^-1 = -W12 / 2: W's entries are O(1) and inherit the same 1 / s
+    // conditioning (observed 2e-13 at 1e-4, 1.6e-10 at 1e-8).
+    const MatrixXd gap_inverse = (X_plus - X_minus).inverse();
+    EXPECT_LE((sign.inverse_root_gap() - gap_inverse).norm(), 1e2 * 2.2e-16 / weak_input) << weak_input;
+  }
+}
+
 TEST(CareSign, ImaginaryAxisEigenvaluesAreAFailureNotARoot) {
   // Undamped oscillator, no input: H has eigenvalues +-i, there is no dichotomy.
   const MatrixXd A = mat(2, 2, {0, 1, -1, 0});
