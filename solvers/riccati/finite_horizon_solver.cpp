@@ -49,10 +49,14 @@ double relative_asymmetry(const Mat& X) {
 // factorised matrix up to rounding). Callers fall back to the eigenvalue test
 // (the definition) when it does not certify, so decisions are unchanged; it
 // only saves the 6x6 eigensolver (~1-2 us) on the common, clearly-PSD path.
+// A Cholesky factorisation that succeeds certifies definiteness more cheaply
+// still (no pivot search), and is tried first: results are usually definite.
 template <class Mat>
 bool certainly_psd(const Mat& X) {
   using Plain = Eigen::Matrix<double, Mat::RowsAtCompileTime, Mat::ColsAtCompileTime>;
-  Eigen::LDLT<Plain> ldlt(Plain(0.5 * (X + X.transpose())));
+  const Plain symmetric_part = 0.5 * (X + X.transpose());
+  if (Eigen::LLT<Plain>(symmetric_part).info() == Eigen::Success) return true;
+  Eigen::LDLT<Plain> ldlt(symmetric_part);
   return ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() >= 0.0).all();
 }
 
