@@ -19,5 +19,6 @@ find_package(BLAS REQUIRED)
 qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp
   LIBS qsddre::solvers ${QSDDRE_BENCH_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_bench(bench_integrators SOURCES bench_integrators.cpp LIBS qsddre::solvers)
+qsddre_add_bench(bench_matrix_exponential SOURCES bench_matrix_exponential.cpp LIBS qsddre::solvers)
 qsddre_add_bench(bench_controllers SOURCES bench_controllers.cpp LIBS qsddre::experiments)
 qsddre_add_bench(bench_campaign SOURCES bench_campaign.cpp LIBS qsddre::experiments)

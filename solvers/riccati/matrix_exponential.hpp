@@ -1,9 +1,10 @@
 #pragma once
-// Matrix exponential exp(M t) through Eigen's unsupported MatrixFunctions
-// (Higham's scaling and squaring with Pade approximants), wrapped so that
-// overflow is reported as a status instead of returned as Inf/NaN.
-// Instantiated for Eigen::MatrixXd and the 6 x 6 subsystem size (fixed size:
-// no allocation).
+// Matrix exponential exp(M t) by Higham's scaling and squaring with Pade
+// approximants (Higham 2005), wrapped so that overflow is reported as a
+// status instead of returned as Inf/NaN. Fixed sizes (instantiated for the
+// 6 x 6 subsystems and 12 x 12, the size of their Hamiltonians) use our allocation-free
+// implementation of that algorithm with the small fixed-size kernels;
+// Eigen::MatrixXd uses Eigen's unsupported MatrixFunctions (same algorithm).
 
 #include <Eigen/Core>
 #include <limits>
@@ -17,6 +18,8 @@ struct ExponentialReport {
   RiccatiStatus status = RiccatiStatus::Success;
   std::string message;
   double norm = std::numeric_limits<double>::quiet_NaN();  ///< ||exp(M t)||_F (growth signal)
+  int pade_degree = 0;  ///< m of the [m/m] Pade approximant (fixed sizes; 0 when Eigen chose it or M t is not finite)
+  int squarings = 0;    ///< s: exp(M t) = r_m(M t 2^-s)^(2^s) (fixed sizes)
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
 };
 
@@ -32,5 +35,7 @@ extern template ExponentialReport matrix_exponential<Eigen::Dynamic>(const Eigen
                                                                      Eigen::MatrixXd&, double);
 extern template ExponentialReport matrix_exponential<6>(const Eigen::Matrix<double, 6, 6>&, double,
                                                         Eigen::Matrix<double, 6, 6>&, double);
+extern template ExponentialReport matrix_exponential<12>(const Eigen::Matrix<double, 12, 12>&, double,
+                                                         Eigen::Matrix<double, 12, 12>&, double);
 
 }  // namespace qsddre::riccati

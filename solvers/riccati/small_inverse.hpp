@@ -100,6 +100,67 @@ SmallInverseReport invert_in_place(Mat& a) {
   return report;
 }
 
+/// b <- a^-1 b for a fixed-size square a (destroyed: workspace)
+/// and a right-hand side b with a's row count, by Gauss–Jordan elimination
+/// with partial pivoting on [a | b]. The pivots of LU with partial pivoting,
+/// as in invert_in_place (see the header comment); on a singular report a and b are
+/// left partly overwritten. Cheaper than invert_in_place and a product: no
+/// column interchanges, and b is updated by the same full-width rank-1 steps.
+template <class Mat, class Rhs>
+SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
+  constexpr int kN = Mat::RowsAtCompileTime;
+  static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
+  static_assert(Rhs::RowsAtCompileTime == kN && Rhs::ColsAtCompileTime != Eigen::Dynamic,
+                "fixed-size right-hand side with a's row count");
+  using Column = Eigen::Matrix<double, kN, 1>;
+  using RowTail = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kN>;  // no allocation
+  SmallInverseReport report;
+  report.min_abs_pivot = std::numeric_limits<double>::infinity();
+  // log|det| = log(mantissa product) + exponent sum * ln 2, renormalised by
+  // frexp at every pivot, as in invert_row_major_in_place: one log per solve.
+  double mantissa_product = 1.0;
+  long exponent_sum = 0;
+  for (int k = 0; k < kN; ++k) {
+    int p = k;
+    a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
+    p += k;
+    if (p != k) {
+      a.row(k).swap(a.row(p));
+      b.row(k).swap(b.row(p));
+    }
+    const double pivot = a(k, k);
+    const double abs_pivot = std::abs(pivot);
+    if (!(abs_pivot > 0.0) || !std::isfinite(abs_pivot)) {
+      report.singular = true;
+      report.min_abs_pivot = 0.0;
+      return report;
+    }
+    report.min_abs_pivot = std::min(report.min_abs_pivot, abs_pivot);
+    report.max_abs_pivot = std::max(report.max_abs_pivot, abs_pivot);
+    int exponent = 0;
+    mantissa_product = std::frexp(mantissa_product * abs_pivot, &exponent);
+    exponent_sum += exponent;
+    // Normalise pivot row k, then remove its multiples from every other row.
+    // Column k of a becomes e_k and columns < k are already zero in row k, so
+    // only columns > k of a are updated (a ends as the identity only there:
+    // the caller's a is workspace). Multiplying by the reciprocal, as LAPACK's
+    // dgetf2 does: one rounding more than a division, so the pivots agree with
+    // invert_in_place's to rounding.
+    const double inverse_pivot = 1.0 / pivot;
+    const int right = kN - 1 - k;
+    a.row(k).tail(right) *= inverse_pivot;
+    b.row(k) *= inverse_pivot;
+    Column multipliers = a.col(k);
+    multipliers(k) = 0.0;
+    const RowTail pivot_row = a.row(k).tail(right);
+    const Eigen::Matrix<double, 1, Rhs::ColsAtCompileTime> pivot_row_b = b.row(k);
+    a.rightCols(right).noalias() -= multipliers * pivot_row;
+    b.noalias() -= multipliers * pivot_row_b;
+  }
+  report.log_abs_determinant = std::log(mantissa_product) + static_cast<double>(exponent_sum) * std::log(2.0);
+  return report;
+}
+
 /// inverse = a^-1, with the pivots of a's LU (partial pivoting). lu is the
 /// caller's workspace, used only at dynamic size. On a singular report the
 /// content of inverse is unspecified.

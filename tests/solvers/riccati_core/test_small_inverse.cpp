@@ -1,9 +1,10 @@
-// invert_in_place (Gauss–Jordan, small fixed sizes) against Eigen's
-// PartialPivLU, an independent implementation, and the identity A A^-1 = I.
+// invert_in_place and solve_in_place (Gauss–Jordan, small fixed sizes) against
+// Eigen's PartialPivLU, an independent implementation, and the identity A A^-1 = I.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "solvers/riccati/small_inverse.hpp"
@@ -12,6 +13,7 @@ namespace {
 
 using qsddre::riccati::invert_in_place;
 using qsddre::riccati::invert_with_pivots;
+using qsddre::riccati::solve_in_place;
 
 template <int N>
 void check_random(unsigned seed, double conditioning_decades) {
@@ -110,6 +112,52 @@ TEST(SmallInverse, DynamicSizeGivesTheSameReportThroughEigensLu) {
   const auto report = invert_with_pivots(Eigen::MatrixXd(singular), dynamic_inverse, dynamic_lu);
   EXPECT_TRUE(report.singular);
   EXPECT_EQ(report.pivot_ratio(), 0.0);
+}
+
+template <int N>
+void check_solve(unsigned seed) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  std::srand(seed);  // Eigen's Random(): uniform in [-1, 1], from std::rand
+  const Mat A = Mat::Random();
+  const Mat B = Mat::Random();
+  const Eigen::PartialPivLU<Mat> lu(A);
+  const Mat expected = lu.solve(B);
+  Mat work = A, X = B;
+  const auto report = solve_in_place(work, X);
+  ASSERT_FALSE(report.singular);
+  // Random matrices: cond(A) ~ n-ish (printed on failure); both solves are
+  // within ~ n u cond(A) of exact.
+  const double cond = lu.inverse().norm() * A.norm();
+  EXPECT_LE((X - expected).norm() / expected.norm(), 1e2 * N * 2.2e-16 * cond) << "seed " << seed << " cond " << cond;
+  // Same pivot sequence as LU: the pivots agree to ~ n u cond(A) relative (as in check_random).
+  const auto lu_pivots = lu.matrixLU().diagonal().cwiseAbs();
+  const double pivot_tolerance = 1e2 * N * 2.2e-16 * cond;
+  EXPECT_NEAR(report.log_abs_determinant, lu_pivots.array().log().sum(), N * pivot_tolerance);
+  EXPECT_NEAR(report.min_abs_pivot, lu_pivots.minCoeff(), pivot_tolerance * lu_pivots.minCoeff());
+  EXPECT_NEAR(report.max_abs_pivot, lu_pivots.maxCoeff(), pivot_tolerance * lu_pivots.maxCoeff());
+}
+
+TEST(SmallInverse, SolveMatchesLuOnRandomSystems6And12) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    check_solve<6>(seed);
+    check_solve<12>(seed + 50);
+  }
+}
+
+TEST(SmallInverse, SolveHandlesAZeroLeadingEntryAndReportsSingular) {
+  Eigen::Matrix<double, 3, 3> A;
+  A << 0, 1, 2, 1, 0, 3, 4, -3, 8;  // a(0,0) = 0: needs a row interchange
+  Eigen::Matrix<double, 3, 2> B;
+  B << 1, 0, 0, 1, 0, 2;
+  Eigen::Matrix<double, 3, 2> X = B;
+  Eigen::Matrix<double, 3, 3> work = A;
+  ASSERT_FALSE(solve_in_place(work, X).singular);
+  Eigen::Matrix<double, 3, 3> inverse;  // exact, by the adjugate: det A = -2
+  inverse << -4.5, 7.0, -1.5, -2.0, 4.0, -1.0, 1.5, -2.0, 0.5;
+  EXPECT_LE((X - inverse * B).norm(), 1e-14);  // a few roundings on O(1) entries
+  work << 1, 2, 3, 2, 4, 6, 1, 0, 1;  // row 2 = 2 row 1
+  X = B;
+  EXPECT_TRUE(solve_in_place(work, X).singular);
 }
 
 }  // namespace
