@@ -21,7 +21,10 @@ constexpr double kSchulzBall = 0.25;
 // more step reaches rounding level (1e-8 squared), then it stops.
 constexpr double kQuadraticRegime = 1e-8;
 // Relative Newton step below which Z is tested for the Newton–Schulz ball.
-constexpr double kTryNewtonSchulz = 0.3;
+// Measured on the orientation subsystem: a step of 0.25 ||Z|| still left
+// ||Z^2 - I||_1 = 6 (outside the ball: the test was wasted), one of 0.009
+// left 0.09 (inside); on translation 0.06 left 5e-15.
+constexpr double kTryNewtonSchulz = 0.1;
 // Residual up to which the roots from W12 alone are kept: the level the
 // least-squares extraction reaches on well-conditioned problems (~1e-15 on
 // the quadrotor subsystems); above it the least-squares extraction is run.
