@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,41 @@ struct SmallInverseReport {
 };
 
 namespace detail {
+// The pivot bookkeeping both eliminations share: min/max |pivot| and
+// log|det| = log(mantissa product) + exponent sum * ln 2, the product
+// renormalised by frexp at every pivot (no overflow or underflow; one log
+// per elimination instead of one per pivot).
+class PivotRecord {
+ public:
+  PivotRecord() { report_.min_abs_pivot = std::numeric_limits<double>::infinity(); }
+  /// false (and the report marked singular) for a zero or non-finite pivot
+  bool add(double pivot) {
+    const double abs_pivot = std::abs(pivot);
+    if (!(abs_pivot > 0.0) || !std::isfinite(abs_pivot)) {
+      report_.singular = true;
+      report_.min_abs_pivot = 0.0;
+      return false;
+    }
+    report_.min_abs_pivot = std::min(report_.min_abs_pivot, abs_pivot);
+    report_.max_abs_pivot = std::max(report_.max_abs_pivot, abs_pivot);
+    int exponent = 0;
+    mantissa_product_ = std::frexp(mantissa_product_ * abs_pivot, &exponent);
+    exponent_sum_ += exponent;
+    return true;
+  }
+  [[nodiscard]] SmallInverseReport report() const {
+    SmallInverseReport report = report_;
+    if (!report.singular)
+      report.log_abs_determinant = std::log(mantissa_product_) + static_cast<double>(exponent_sum_) * std::log(2.0);
+    return report;
+  }
+
+ private:
+  SmallInverseReport report_;
+  double mantissa_product_ = 1.0;
+  long exponent_sum_ = 0;
+};
+
 // Gauss–Jordan on row-major storage: the row interchanges, the pivot-row
 // scaling and the rank-1 updates all run along contiguous rows (on the
 // column-major 12 x 12 the strided row scaling alone was 5% of a sign solve).
@@ -42,14 +78,8 @@ template <int kN>
 SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen::RowMajor>& a) {
   using Column = Eigen::Matrix<double, kN, 1>;
   using Row = Eigen::Matrix<double, 1, kN>;
-  SmallInverseReport report;
-  report.min_abs_pivot = std::numeric_limits<double>::infinity();
+  PivotRecord pivots;
   int row_of_pivot[kN];
-  // log|det| = log(mantissa product) + exponent sum * ln 2: one log per
-  // inverse instead of one per pivot (the product is renormalised by frexp
-  // at every pivot, so it can neither overflow nor underflow).
-  double pivot_product_mantissa = 1.0;
-  int pivot_product_exponent = 0;
   for (int k = 0; k < kN; ++k) {
     int p = k;
     a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
@@ -57,17 +87,7 @@ SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen
     row_of_pivot[k] = p;
     if (p != k) a.row(k).swap(a.row(p));
     const double pivot = a(k, k);
-    const double abs_pivot = std::abs(pivot);
-    if (!(abs_pivot > 0.0) || !std::isfinite(abs_pivot)) {
-      report.singular = true;
-      report.min_abs_pivot = 0.0;
-      return report;
-    }
-    report.min_abs_pivot = std::min(report.min_abs_pivot, abs_pivot);
-    report.max_abs_pivot = std::max(report.max_abs_pivot, abs_pivot);
-    int exponent = 0;
-    pivot_product_mantissa = std::frexp(pivot_product_mantissa * abs_pivot, &exponent);
-    pivot_product_exponent += exponent;
+    if (!pivots.add(pivot)) return pivots.report();
     // Row k becomes the pivot row of the inverse; every other row loses its
     // multiple of it (column k turns into the k-th column of the inverse).
     a(k, k) = 1.0;
@@ -80,12 +100,10 @@ SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen
     const Row pivot_row = a.row(k);
     a.noalias() -= multipliers * pivot_row;
   }
-  report.log_abs_determinant =
-      std::log(pivot_product_mantissa) + static_cast<double>(pivot_product_exponent) * std::log(2.0);
   // Undo the row interchanges as column interchanges, last first.
   for (int k = kN - 1; k >= 0; --k)
     if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));
-  return report;
+  return pivots.report();
 }
 }  // namespace detail
 
@@ -114,12 +132,7 @@ SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
                 "fixed-size right-hand side with a's row count");
   using Column = Eigen::Matrix<double, kN, 1>;
   using RowTail = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kN>;  // no allocation
-  SmallInverseReport report;
-  report.min_abs_pivot = std::numeric_limits<double>::infinity();
-  // log|det| = log(mantissa product) + exponent sum * ln 2, renormalised by
-  // frexp at every pivot, as in invert_row_major_in_place: one log per solve.
-  double mantissa_product = 1.0;
-  long exponent_sum = 0;
+  detail::PivotRecord pivots;
   for (int k = 0; k < kN; ++k) {
     int p = k;
     a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
@@ -129,17 +142,7 @@ SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
       b.row(k).swap(b.row(p));
     }
     const double pivot = a(k, k);
-    const double abs_pivot = std::abs(pivot);
-    if (!(abs_pivot > 0.0) || !std::isfinite(abs_pivot)) {
-      report.singular = true;
-      report.min_abs_pivot = 0.0;
-      return report;
-    }
-    report.min_abs_pivot = std::min(report.min_abs_pivot, abs_pivot);
-    report.max_abs_pivot = std::max(report.max_abs_pivot, abs_pivot);
-    int exponent = 0;
-    mantissa_product = std::frexp(mantissa_product * abs_pivot, &exponent);
-    exponent_sum += exponent;
+    if (!pivots.add(pivot)) return pivots.report();
     // Normalise pivot row k, then remove its multiples from every other row.
     // Column k of a becomes e_k and columns < k are already zero in row k, so
     // only columns > k of a are updated (a ends as the identity only there:
@@ -157,8 +160,7 @@ SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
     a.rightCols(right).noalias() -= multipliers * pivot_row;
     b.noalias() -= multipliers * pivot_row_b;
   }
-  report.log_abs_determinant = std::log(mantissa_product) + static_cast<double>(exponent_sum) * std::log(2.0);
-  return report;
+  return pivots.report();
 }
 
 /// inverse = a^-1, with the pivots of a's LU (partial pivoting). lu is the
