@@ -20,7 +20,8 @@ import subprocess
 import sys
 import tempfile
 
-import monte_carlo_cases
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+import monte_carlo_cases  # noqa: E402
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REGULATION = os.path.join(SOURCE, 'experiments', 'scenarios', 'regulation.json')

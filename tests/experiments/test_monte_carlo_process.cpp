@@ -14,10 +14,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -175,16 +175,39 @@ struct Report {
   long left_s = -1;  ///< -1: "--" (no rate yet)
 };
 
-long seconds(const std::string& minutes, const std::string& secs) { return std::stol(minutes) * 60 + std::stol(secs); }
+std::string minutes_seconds(long s) { return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s"; }
 
-/// Parses a report; false if `text` is not one.
+/// Parses a report; false if `text` is not exactly one (the numbers read
+/// back are formatted again and must give the same text). No std::regex:
+/// GCC 12 warns inside it under the sanitizers, and CI builds with -Werror.
 bool parse_report(const std::string& text, Report& r) {
-  static const std::regex pattern(
-      R"((\d+)/(\d+) runs  (\d+\.\d\d) runs/s  elapsed (\d+)m(\d\d)s  left (?:(\d+)m(\d\d)s|--))");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern)) return false;
-  r = {std::stol(m[1]), std::stol(m[2]), std::stod(m[3]), seconds(m[4], m[5]),
-       m[6].matched ? seconds(m[6], m[7]) : -1};
+  long elapsed_m = 0, elapsed_s = 0, left_m = 0, left_s = 0;
+  const int read = std::sscanf(text.c_str(), "%ld/%ld runs  %lf runs/s  elapsed %ldm%lds  left %ldm%lds", &r.done,
+                               &r.total, &r.rate, &elapsed_m, &elapsed_s, &left_m, &left_s);
+  if (read < 5) return false;
+  r.elapsed_s = elapsed_m * 60 + elapsed_s;
+  r.left_s = read == 7 ? left_m * 60 + left_s : -1;
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.2f", r.rate);
+  return text == std::to_string(r.done) + "/" + std::to_string(r.total) + " runs  " + rate + " runs/s  elapsed " +
+                     minutes_seconds(r.elapsed_s) + "  left " + (r.left_s < 0 ? "--" : minutes_seconds(r.left_s));
+}
+
+/// A bar draw: "[" filled '#', empty '.', "] " stats, spaces.
+struct Bar {
+  std::size_t filled = 0, empty = 0;
+  std::string stats;  ///< without the trailing spaces
+  std::size_t visible = 0;  ///< length without the trailing spaces
+};
+
+bool parse_bar(const std::string& draw, Bar& b) {
+  if (draw.empty() || draw[0] != '[') return false;
+  b.filled = draw.find_first_not_of('#', 1) - 1;
+  b.empty = draw.find_first_not_of('.', 1 + b.filled) - 1 - b.filled;
+  const std::size_t stats = 1 + b.filled + b.empty;
+  if (stats + 2 > draw.size() || draw.compare(stats, 2, "] ") != 0) return false;
+  b.visible = draw.find_last_not_of(' ') + 1;
+  b.stats = draw.substr(stats + 2, b.visible - stats - 2);
   return true;
 }
 
@@ -201,29 +224,65 @@ void expect_consistent(const Report& r) {
   EXPECT_NEAR(static_cast<double>(r.left_s), left_s, 1.0 + left_s * 0.005 / r.rate);
 }
 
-constexpr long kProgressRuns = 60;  // about 1.5 s of work in release: several redraws
+/// What monte_carlo wrote to stderr when it was a pseudo-terminal (72
+/// columns, raw: no "\n" -> "\r\n", so the bytes read are the bytes
+/// written) or a pipe.
+struct Captured {
+  std::string stderr_text;
+  int status = 0;
+  double wall_s = 0.0;
+  long runs = 0;
+};
+constexpr unsigned short kColumns = 72;
+constexpr double kIntervalS = 0.1;  // --progress-interval on the pipe
+
+Captured capture_stderr(bool terminal, long runs, const fs::path& dir) {
+  int reader = -1, writer = -1;
+  if (terminal) {
+    winsize size{};
+    size.ws_col = kColumns;
+    size.ws_row = 24;
+    termios raw{};
+    cfmakeraw(&raw);
+    if (openpty(&reader, &writer, nullptr, &raw, &size) != 0) return {};
+  } else {
+    int fds[2];
+    if (pipe(fds) != 0) return {};
+    reader = fds[0];
+    writer = fds[1];
+  }
+  std::vector<std::string> arguments = campaign_arguments(runs);
+  arguments.insert(arguments.end(), {"--progress-interval", "0.1", "--out", (dir / "progress").string()});
+  fs::remove_all(dir / "progress");
+  const auto start = Clock::now();
+  const pid_t pid = spawn(arguments, dir / "stdout", writer);
+  close(writer);
+  Captured out;
+  out.runs = runs;
+  char buffer[4096];
+  // Until EOF (pipe) or EIO (pty) once the child has closed its end.
+  for (ssize_t n; (n = ::read(reader, buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR);)
+    if (n > 0) out.stderr_text.append(buffer, static_cast<std::size_t>(n));
+  close(reader);
+  out.status = pid > 0 ? wait_status(pid) : -1;
+  out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+/// A campaign that lasts at least 1 s, so the reporter (which wakes every
+/// 0.25 s) reports on the way: 30 runs take about 0.4 s on an idle machine
+/// here (4 s under ASan); a faster machine gets 4x or 16x that.
+Captured capture_a_second_of_progress(bool terminal, const fs::path& dir) {
+  Captured c;
+  for (long runs = 30; runs <= 30 * 16 && c.wall_s < 1.0; runs *= 4) c = capture_stderr(terminal, runs, dir);
+  return c;
+}
 
 TEST_F(MonteCarloProcess, ProgressBarOnATerminalRedrawsInPlaceAndEndsComplete) {
-  constexpr unsigned short kColumns = 72;
-  winsize size{};
-  size.ws_col = kColumns;
-  size.ws_row = 24;
-  termios raw{};
-  cfmakeraw(&raw);  // no "\n" -> "\r\n": the bytes read are the bytes written
-  int master = -1, slave = -1;
-  ASSERT_EQ(openpty(&master, &slave, nullptr, &raw, &size), 0);
-  std::vector<std::string> arguments = campaign_arguments(kProgressRuns);
-  arguments.insert(arguments.end(), {"--out", (dir_ / "tty").string()});
-  const pid_t pid = spawn(arguments, dir_ / "stdout", slave);
-  close(slave);
-  ASSERT_GT(pid, 0);
-  std::string terminal;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(master, buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR);)
-    if (n > 0) terminal.append(buffer, static_cast<std::size_t>(n));  // ends with EIO once the child has closed it
-  close(master);
-  const int status = wait_status(pid);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << terminal;
+  const Captured c = capture_a_second_of_progress(true, dir_);
+  const std::string& terminal = c.stderr_text;
+  ASSERT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) << terminal;
+  const long runs = c.runs;
 
   // The bar: from the first carriage return to the newline after the last one.
   const std::size_t first = terminal.find('\r');
@@ -234,7 +293,6 @@ TEST_F(MonteCarloProcess, ProgressBarOnATerminalRedrawsInPlaceAndEndsComplete) {
   std::istringstream bar(terminal.substr(first + 1, end - first - 1));
   for (std::string draw; std::getline(bar, draw, '\r');) draws.push_back(draw);
   ASSERT_GE(draws.size(), 2u) << terminal;  // redrawn every 0.25 s; the final draw
-  static const std::regex pattern(R"(\[(#*)(\.*)\] (.*?) *)");
   std::size_t previous_length = 0, bar_width = 0;
   long previous_done = 0;
   bool midway = false;
@@ -242,49 +300,37 @@ TEST_F(MonteCarloProcess, ProgressBarOnATerminalRedrawsInPlaceAndEndsComplete) {
     SCOPED_TRACE(draw);
     EXPECT_LT(draw.size(), kColumns);  // one terminal line, so "\r" redraws all of it
     EXPECT_GE(draw.size(), previous_length) << "leaves the end of the previous draw on screen";
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(draw, m, pattern));
+    Bar bar_draw;
+    ASSERT_TRUE(parse_bar(draw, bar_draw));
     Report r;
-    ASSERT_TRUE(parse_report(m[3], r));
-    EXPECT_EQ(r.total, kProgressRuns);
+    ASSERT_TRUE(parse_report(bar_draw.stats, r));
+    EXPECT_EQ(r.total, runs);
     EXPECT_GE(r.done, previous_done);
     expect_consistent(r);
-    const std::size_t width = m[1].length() + m[2].length();
+    const std::size_t width = bar_draw.filled + bar_draw.empty;
     if (bar_width == 0) bar_width = width;
     EXPECT_EQ(width, bar_width) << "the bar changes its width";
-    EXPECT_EQ(static_cast<long>(m[1].length()), static_cast<long>(width) * r.done / r.total);
+    EXPECT_EQ(static_cast<long>(bar_draw.filled), static_cast<long>(width) * r.done / r.total);
     midway = midway || (r.done > 0 && r.done < r.total);
-    previous_length = static_cast<std::size_t>(m.position(3) + m[3].length());
+    previous_length = bar_draw.visible;
     previous_done = r.done;
   }
   EXPECT_TRUE(midway) << "no draw between the start and the end";
   Report final_state;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_match(draws.back(), m, pattern));
-  ASSERT_TRUE(parse_report(m[3], final_state));
-  EXPECT_EQ(final_state.done, kProgressRuns);
-  EXPECT_EQ(m[2].length(), 0) << "the final bar is not full";
+  Bar final_bar;
+  ASSERT_TRUE(parse_bar(draws.back(), final_bar));
+  ASSERT_TRUE(parse_report(final_bar.stats, final_state));
+  EXPECT_EQ(final_state.done, runs);
+  EXPECT_EQ(final_bar.empty, 0u) << "the final bar is not full";
   EXPECT_EQ(final_state.left_s, 0);
 }
 
 TEST_F(MonteCarloProcess, ProgressOnAPipeIsALineEveryIntervalAndAFinalOne) {
-  constexpr double kIntervalS = 0.1;
-  int pipe_fds[2];
-  ASSERT_EQ(pipe(pipe_fds), 0);
-  std::vector<std::string> arguments = campaign_arguments(kProgressRuns);
-  arguments.insert(arguments.end(), {"--progress-interval", "0.1", "--out", (dir_ / "pipe").string()});
-  const auto start = Clock::now();
-  const pid_t pid = spawn(arguments, dir_ / "stdout", pipe_fds[1]);
-  close(pipe_fds[1]);
-  ASSERT_GT(pid, 0);
-  std::string text;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR);)
-    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
-  close(pipe_fds[0]);
-  const int status = wait_status(pid);
-  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  const Captured c = capture_a_second_of_progress(false, dir_);
+  const std::string& text = c.stderr_text;
+  const double wall_s = c.wall_s;
+  ASSERT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) << text;
+  const long runs = c.runs;
   EXPECT_EQ(text.find('\r'), std::string::npos) << "a bar on a pipe";
 
   std::vector<Report> reports;
@@ -299,12 +345,12 @@ TEST_F(MonteCarloProcess, ProgressOnAPipeIsALineEveryIntervalAndAFinalOne) {
   EXPECT_LE(static_cast<double>(reports.size() - 1), wall_s / std::max(kIntervalS, 0.25) + 1.0) << text;
   long previous_done = 0;
   for (const auto& r : reports) {
-    EXPECT_EQ(r.total, kProgressRuns);
+    EXPECT_EQ(r.total, runs);
     EXPECT_GE(r.done, previous_done);
     expect_consistent(r);
     previous_done = r.done;
   }
-  EXPECT_EQ(reports.back().done, kProgressRuns);
+  EXPECT_EQ(reports.back().done, runs);
   EXPECT_EQ(reports.back().left_s, 0);
 }
 
