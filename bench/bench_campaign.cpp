@@ -21,7 +21,9 @@ namespace {
 void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) {
   qe::Campaign c = qe::load_campaign(qe::builtin_campaign_directory() / "standard.json", {1000, false, 0.0, {}});
   if (target_only) c.controllers = {{"sddre/lyapunov-negative", "sddre", "lyapunov-negative"}};
-  const long cases = target_only ? 8 : 2;
+  // 64 cases: with 8 the last runs left one of two threads idle (runs differ
+  // in cost), which understated the 2-thread rate by ~20%.
+  const long cases = target_only ? 64 : 2;
   const std::filesystem::path journal_path =
       std::filesystem::temp_directory_path() / ("qsddre_bench_campaign_" + std::to_string(::getpid()) + ".csv");
   std::vector<qe::WorkItem> items;
