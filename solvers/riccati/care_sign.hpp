@@ -38,9 +38,10 @@
 // (subtracting the two CAREs gives Acl^T D + D Acl - D S D = 0 for
 // D = K_other - K_ss, Acl = A - S K_ss; multiply by D^-1 on both sides), so one
 // sign function replaces the ordered 12 x 12 Schur form, the Schur form of
-// Acl and the Lyapunov solve. On the quadrotor subsystems it needs 3
-// (translation) and 6 (orientation) inverses of a 12 x 12 matrix and reaches
-// the residual of the balanced Schur method (tests/solvers/riccati_core).
+// Acl and the Lyapunov solve. On the quadrotor subsystems it takes 4
+// (translation) and 6 (orientation) steps, of which 2 and 3 are Newton steps
+// with a 12 x 12 inverse, and reaches the residual of the balanced Schur
+// method (tests/solvers/riccati_core).
 //
 // Failure is reported, never guessed: an eigenvalue on (or close to) the
 // imaginary axis makes Z singular or stops convergence; the caller then runs

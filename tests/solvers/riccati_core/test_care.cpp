@@ -663,8 +663,9 @@ TEST(CareSign, TopBlockAndLeastSquaresExtractionBothGiveTheTrueRoots) {
     }
     const MatrixXd X_plus = U * x_plus.asDiagonal() * U.transpose();
     const MatrixXd X_minus = U * x_minus.asDiagonal() * U.transpose();
-    // Top-block route when W12 is well conditioned; least squares otherwise
-    // (the top-block X+ had error 7e-13 / 5e-11 / 3e-9 at s = 1e-4 / 1e-6 / 1e-8).
+    // Top-block route when W12 is well conditioned; least squares once the
+    // top-block residual exceeds 1e-13, here because rcond(W12) ~ 1.5 s (the
+    // top-block X+ had error 7e-13 / 5e-11 / 3e-9 at s = 1e-4 / 1e-6 / 1e-8).
     EXPECT_EQ(report.least_squares_extraction, weak_input < 1e-2) << weak_input;
     // X+ is well conditioned in every case: rounding level (observed <= 7e-16).
     EXPECT_LE((sign.stabilizing() - X_plus).norm() / X_plus.norm(), 1e-14) << weak_input;
