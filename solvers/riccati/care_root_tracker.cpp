@@ -32,7 +32,7 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
     root_gap_inverse_ = -sign_.inverse_root_gap();
   else
     root_gap_inverse_ = sign_.inverse_root_gap();
-  have_other_ = true;
+  have_root_gap_inverse_ = true;
   CareReport report;
   report.iterations = sign.iterations;
   report.relative_residual = stabilizing ? sign.stabilizing_relative_residual : sign.anti_stabilizing_relative_residual;
@@ -44,7 +44,7 @@ template <int N, int M>
 CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   const auto n = p.A.rows();
   candidate_.resize(n, n);
-  have_other_ = false;
+  have_root_gap_inverse_ = false;
   CareReport report;
   if (method_ == CareMethod::SignFunction) {
     report = solve_by_sign(p, S);
@@ -56,7 +56,7 @@ CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   }
   if (!report.ok()) {
     have_root_ = false;
-    have_other_ = false;
+    have_root_gap_inverse_ = false;
     return report;
   }
   root_ = candidate_;

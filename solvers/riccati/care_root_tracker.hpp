@@ -40,7 +40,7 @@ class CareRootTracker {
   /// (K_other - K_ss)^-1 with K_other the opposite root, i.e. E of Eq. (22),
   /// when the last successful solve found it (sign method: read off the sign
   /// function, care_sign.hpp); otherwise nullptr.
-  [[nodiscard]] const MatN* root_gap_inverse() const { return have_other_ ? &root_gap_inverse_ : nullptr; }
+  [[nodiscard]] const MatN* root_gap_inverse() const { return have_root_gap_inverse_ ? &root_gap_inverse_ : nullptr; }
   void reset() { have_root_ = false; }
 
  private:
@@ -52,7 +52,7 @@ class CareRootTracker {
   CareSolver care_;
   SignFunctionCare<N> sign_;
   bool have_root_ = false;
-  bool have_other_ = false;
+  bool have_root_gap_inverse_ = false;
   MatN root_, root_gap_inverse_, candidate_;
   Eigen::Matrix<double, N, N> last_A_, last_Q_;
   Eigen::Matrix<double, N, M> last_B_;

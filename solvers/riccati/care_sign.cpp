@@ -142,9 +142,7 @@ template <int N>
 double SignFunctionCare<N>::extract_roots_from_top_blocks(const CareOptions& options) {
   const auto n = stabilizing_.rows();
   work_ = Z_.topRightCorner(n, n);
-  if (invert_with_pivots(work_, w12_inverse_, lu_top_).singular) return 0.0;
-  const double condition = work_.norm() * w12_inverse_.norm();
-  const double rcond = std::isfinite(condition) && condition > 0.0 ? 1.0 / condition : 0.0;
+  const double rcond = invert_with_reciprocal_condition(work_, w12_inverse_, lu_top_);
   if (!(rcond >= options.min_rcond_u11)) return rcond;
   residual_ = Z_.topLeftCorner(n, n);
   residual_.diagonal().array() += 1.0;

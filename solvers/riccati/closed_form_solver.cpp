@@ -14,16 +14,6 @@ namespace qsddre::riccati {
 
 namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
-
-// inverse = a^-1 and 1 / (||a||_F ||a^-1||_F), the reciprocal of a's
-// Frobenius-norm condition number (0 if a is singular): exact for the computed
-// inverse, and never larger than the 2-norm rcond, so it is the stricter test.
-template <class Mat, class Lu>
-double reciprocal_condition(const Mat& a, Mat& inverse, Lu& lu) {
-  if (invert_with_pivots(a, inverse, lu).singular) return 0.0;
-  const double condition = a.norm() * inverse.norm();
-  return std::isfinite(condition) && condition > 0.0 ? 1.0 / condition : 0.0;
-}
 }  // namespace
 
 template <int N, int M>
@@ -113,7 +103,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
   terminal_is_root_ = work_.norm() <= zero_tolerance;
   if (!terminal_is_root_) {
-    const double rcond = reciprocal_condition(work_, D_, lu_);  // D_ = Pf
+    const double rcond = invert_with_reciprocal_condition(work_, D_, lu_);  // D_ = Pf
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = d;
       result.status = RiccatiStatus::SingularTerminalDifference;

@@ -185,4 +185,15 @@ SmallInverseReport invert_with_pivots(const Mat& a, Mat& inverse, Lu& lu) {
   }
 }
 
+/// inverse = a^-1 and returns 1 / (||a||_F ||a^-1||_F), the reciprocal of
+/// a's Frobenius-norm condition number (0 if a is singular): exact for the
+/// computed inverse, and never larger than the 2-norm rcond, so it is the
+/// stricter test.
+template <class Mat, class Lu>
+double invert_with_reciprocal_condition(const Mat& a, Mat& inverse, Lu& lu) {
+  if (invert_with_pivots(a, inverse, lu).singular) return 0.0;
+  const double condition = a.norm() * inverse.norm();
+  return std::isfinite(condition) && condition > 0.0 ? 1.0 / condition : 0.0;
+}
+
 }  // namespace qsddre::riccati

@@ -161,3 +161,17 @@ TEST(SmallInverse, SolveHandlesAZeroLeadingEntryAndReportsSingular) {
 }
 
 }  // namespace
+
+namespace {
+TEST(SmallInverse, ReciprocalConditionIsTheExactFrobeniusValue) {
+  // diag(2, 1/2): ||A||_F = ||A^-1||_F = sqrt(4.25), so 1 / cond_F = 1 / 4.25
+  // (a few roundings of O(1) numbers); a singular matrix gives 0.
+  Eigen::Matrix2d A = Eigen::Vector2d(2.0, 0.5).asDiagonal();
+  Eigen::Matrix2d inverse;
+  Eigen::PartialPivLU<Eigen::Matrix2d> lu;
+  EXPECT_NEAR(qsddre::riccati::invert_with_reciprocal_condition(A, inverse, lu), 1.0 / 4.25, 1e-15);
+  EXPECT_NEAR(inverse(1, 1), 2.0, 1e-15);
+  A << 1, 2, 2, 4;
+  EXPECT_EQ(qsddre::riccati::invert_with_reciprocal_condition(A, inverse, lu), 0.0);
+}
+}  // namespace
