@@ -137,20 +137,26 @@ CareInput care_input(const std::string& which) {
   return {p.A, qt::input_weight_s(p.B, p.R), p.Q};
 }
 
-// balancing: the default (dgebal/dgebak around dgees) or off, which is what
-// SB02MD does (no balancing): the pair shows what balancing costs.
-void care_schur(benchmark::State& state, std::string which, rc::Balancing balancing) {
+// care-schur: the defaults (dgebal/dgebak around dgees; a problem of
+// uncoupled groups of states split into one CARE per group: the translation
+// subsystem is three 2-state CAREs). care-schur-coupled: the whole 2n x 2n
+// Hamiltonian whatever its structure, which is what SB02MD orders.
+// care-schur-unbalanced: that, without balancing, as SB02MD (SCAL = 'N').
+void care_schur(benchmark::State& state, std::string which, rc::Balancing balancing, rc::Decoupling decoupling) {
   const CareInput in = care_input(which);
   rc::CareSolver care(in.A.rows());
   MatrixXd X(in.A.rows(), in.A.rows());
   rc::CareReport report;
   rc::CareOptions options;
   options.balancing = balancing;
+  options.decoupling = decoupling;
   for (auto _ : state) {
     report = care.solve_schur(in.A, in.S, in.Q, options, X);
     benchmark::DoNotOptimize(X.data());
   }
   state.counters["residual"] = report.relative_residual;
+  state.counters["groups"] = report.decoupled_groups;
+  state.counters["repeated"] = report.repeated_groups;
 }
 
 void care_newton_trajectory(benchmark::State& state) {
@@ -254,8 +260,12 @@ const bool registered = [] {
   for (int n : kDynamicSizes) inputs.push_back(std::to_string(n));
   for (const auto& which : inputs) {
     const std::string suffix = which == "translation" || which == "orientation" ? which : "n:" + which;
-    benchmark::RegisterBenchmark(("care-schur/" + suffix).c_str(), care_schur, which, rc::Balancing::On);
-    benchmark::RegisterBenchmark(("care-schur-unbalanced/" + suffix).c_str(), care_schur, which, rc::Balancing::Off);
+    benchmark::RegisterBenchmark(("care-schur/" + suffix).c_str(), care_schur, which, rc::Balancing::On,
+                                 rc::Decoupling::On);
+    benchmark::RegisterBenchmark(("care-schur-coupled/" + suffix).c_str(), care_schur, which, rc::Balancing::On,
+                                 rc::Decoupling::Off);
+    benchmark::RegisterBenchmark(("care-schur-unbalanced/" + suffix).c_str(), care_schur, which, rc::Balancing::Off,
+                                 rc::Decoupling::Off);
     benchmark::RegisterBenchmark(("slicot-sb02md/" + suffix).c_str(), slicot_sb02md, which);
     benchmark::RegisterBenchmark(("lyapunov-bartels-stewart/" + suffix).c_str(), lyapunov_bartels_stewart, which);
     benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);

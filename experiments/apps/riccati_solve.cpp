@@ -111,6 +111,8 @@ int solve_care(const rc::DynamicProblem& p, rc::RootSign root, Eigen::MatrixXd& 
                root == rc::RootSign::Stabilizing ? "stabilizing" : "anti-stabilizing",
                std::string(rc::to_string(report.status)).c_str());
   if (!report.message.empty()) std::fprintf(stderr, "message: %s\n", report.message.c_str());
+  std::fprintf(stderr, "decoupled_groups: %d (%d copied from an identical group)\nnewton_refinement_steps: %d\n",
+               report.decoupled_groups, report.repeated_groups, report.refinement_steps);
   rc::RiccatiDiagnostics d;
   d.relative_residual = d.care_relative_residual = report.relative_residual;
   d.rcond_u11 = report.rcond_u11;

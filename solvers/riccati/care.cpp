@@ -2,6 +2,7 @@
 #include "solvers/riccati/care.hpp"
 #include "solvers/common/format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <sstream>
@@ -26,6 +27,11 @@ void check_shapes(Eigen::Index n, const Eigen::Ref<const Eigen::MatrixXd>& A, co
     throw std::invalid_argument("CareSolver: A, S, Q, X must all be n x n");
 }
 
+std::string residual_refusal(double relative_residual, const CareOptions& options) {
+  return "CARE relative residual ||A^T X + X A - X S X + Q||_F / ||X||_F = " + format_number(relative_residual) +
+         " exceeds " + format_number(options.max_relative_residual);
+}
+
 }  // namespace
 
 void CareSolver::resize(Eigen::Index n) {
@@ -35,7 +41,8 @@ void CareSolver::resize(Eigen::Index n) {
   H_.resize(n2, n2);
   T_.resize(n2, n2);
   U_.resize(n2, n2);
-  for (Matrix* m : {&U11_, &Xt_, &residual_, &work_nn_, &closed_loop_, &lyap_rhs_, &X_iter_, &X_next_, &A_negated_})
+  for (Matrix* m : {&U11_, &Xt_, &residual_, &work_nn_, &closed_loop_, &lyap_rhs_, &X_iter_, &X_next_, &A_negated_,
+                    &group_A_, &group_S_, &group_Q_, &group_X_, &assembled_X_})
     m->resize(n, n);
   wr_.resize(n2);
   wi_.resize(n2);
@@ -45,6 +52,8 @@ void CareSolver::resize(Eigen::Index n) {
   bwork_.resize(std::max<Eigen::Index>(1, n2));
   ipiv_.resize(std::max<Eigen::Index>(1, n));
   iwork_.resize(std::max<Eigen::Index>(1, n));
+  for (Eigen::VectorXi* v : {&group_parent_, &group_states_, &group_of_root_}) v->resize(n);
+  group_start_.resize(n + 1);
   lyapunov_.resize(n);
 }
 
@@ -60,10 +69,93 @@ CareReport CareSolver::finish(const Eigen::Ref<const Matrix>& A, const Eigen::Re
   report.relative_residual = relative_residual(A, S, Q, X);
   if (!(report.relative_residual <= options.max_relative_residual)) {
     report.status = RiccatiStatus::InaccurateResult;
-    report.message = "CARE relative residual ||A^T X + X A - X S X + Q||_F / ||X||_F = " +
-                     format_number(report.relative_residual) + " exceeds " + format_number(options.max_relative_residual);
+    report.message = residual_refusal(report.relative_residual, options);
   }
   return report;
+}
+
+CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                              const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
+                                              Eigen::Ref<Matrix> X, CareReport report) {
+  report = finish(A, S, Q, options, X, std::move(report));
+  if (report.status != RiccatiStatus::InaccurateResult || options.max_refinement_steps <= 0) return report;
+  // Newton refinement in correction form: with R(X) the residual and
+  // Ac = A - S X, R(X + D) = R(X) + Ac^T D + D Ac - D S D, so D from the
+  // Lyapunov equation Ac^T D + D Ac + R(X) = 0 removes R to first order. D is
+  // computed relative to its own size, not to X's: rounding in the Schur root
+  // is removed even where ||X|| is small against ||A|| (CAREX 18). residual_
+  // holds R(X) from finish().
+  const bool stabilizing = options.root == RootSign::Stabilizing;
+  const double unrefined_residual = report.relative_residual;
+  double best_residual = unrefined_residual;
+  X_iter_ = X;
+  for (int step = 1; step <= options.max_refinement_steps; ++step) {
+    closed_loop_ = A;
+    closed_loop_.noalias() -= S * X_iter_;
+    work_nn_ = closed_loop_.transpose();
+    if (!lyapunov_.solve(work_nn_, residual_, X_next_).ok()) break;
+    const double abscissa =
+        stabilizing ? lyapunov_.eigenvalues_real().maxCoeff() : -lyapunov_.eigenvalues_real().minCoeff();
+    if (!(abscissa < 0.0)) break;  // not (or no longer) the requested root's closed loop
+    X_next_ += X_iter_;
+    work_nn_ = X_next_.transpose();
+    X_next_ = 0.5 * (X_next_ + work_nn_);
+    const double residual = relative_residual(A, S, Q, X_next_);  // residual_ = R(X_next_)
+    if (!(residual < best_residual)) break;  // rounding level reached: no further gain
+    best_residual = residual;
+    X_iter_ = X_next_;
+    report.refinement_steps = step;
+    report.closed_loop_spectral_abscissa = abscissa;
+    if (residual <= options.max_relative_residual) break;
+  }
+  if (report.refinement_steps == 0) return report;
+  X = X_iter_;
+  report.relative_residual = best_residual;
+  if (best_residual <= options.max_relative_residual) {
+    report.status = RiccatiStatus::Success;
+    report.message.clear();
+  } else {
+    report.message = residual_refusal(best_residual, options) + " after " + std::to_string(report.refinement_steps) +
+                     " Newton refinement steps (" + format_number(unrefined_residual) + " before)";
+  }
+  return report;
+}
+
+int CareSolver::find_decoupled_groups(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                      const Eigen::Ref<const Matrix>& Q) {
+  // Union–find over the states: i - j coupled where any of A, S, Q has a
+  // nonzero (i, j) entry (the loop sees (j, i) as well).
+  auto& parent = group_parent_;
+  for (Eigen::Index i = 0; i < n_; ++i) parent(i) = static_cast<int>(i);
+  auto root_of = [&parent](int i) {
+    while (parent(i) != i) i = parent(i) = parent(parent(i));  // path halving
+    return i;
+  };
+  int groups = static_cast<int>(n_);
+  for (Eigen::Index j = 0; j < n_; ++j)
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      if (i == j || (A(i, j) == 0.0 && S(i, j) == 0.0 && Q(i, j) == 0.0)) continue;
+      const int ri = root_of(static_cast<int>(i)), rj = root_of(static_cast<int>(j));
+      if (ri == rj) continue;
+      parent(std::max(ri, rj)) = std::min(ri, rj);  // the root is the group's smallest state
+      if (--groups == 1) return 1;
+    }
+  // Counting sort of the states by group, groups in order of their smallest
+  // state, states ascending within a group.
+  group_of_root_.setConstant(-1);
+  group_start_.setZero();
+  int next_group = 0;
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const int r = parent(i) = root_of(static_cast<int>(i));  // parent(i) <= i: ascending i compresses fully
+    if (group_of_root_(r) < 0) group_of_root_(r) = next_group++;
+    ++group_start_(group_of_root_(r) + 1);
+  }
+  for (Eigen::Index i = 0; i < n_; ++i) parent(i) = group_of_root_(parent(i));  // now: the group of state i
+  for (int g = 0; g < groups; ++g) group_start_(g + 1) += group_start_(g);
+  auto& cursor = group_of_root_;  // no longer needed as a map: each group's next free slot
+  cursor.head(groups) = group_start_.head(groups);
+  for (Eigen::Index i = 0; i < n_; ++i) group_states_(cursor(parent(i))++) = static_cast<int>(i);
+  return groups;
 }
 
 CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
@@ -71,33 +163,101 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
                                    Eigen::Ref<Matrix> X) {
   resize(A.rows());
   check_shapes(n_, A, S, Q, X.rows(), X.cols());
+  const int groups = options.decoupling == Decoupling::On && n_ > 1 ? find_decoupled_groups(A, S, Q) : 1;
+  if (groups == 1) {
+    CareReport report = schur_core(A, S, Q, options, X);
+    return report.ok() ? finish_with_refinement(A, S, Q, options, X, std::move(report)) : report;
+  }
   CareReport report;
-  const int n = static_cast<int>(n_);
+  report.decoupled_groups = groups;
+  report.rcond_u11 = std::numeric_limits<double>::infinity();
+  report.closed_loop_spectral_abscissa = -std::numeric_limits<double>::infinity();
+  assembled_X_.setZero();
+  auto states_of = [this](int g) {
+    return group_states_.segment(group_start_(g), group_start_(g + 1) - group_start_(g));
+  };
+  // A group whose A, S, Q equal an earlier group's entry for entry (the
+  // quadrotor's translation axes; the x and y axes of a symmetric airframe)
+  // has that group's root: copied, not recomputed.
+  auto same_data = [&](int g, int h) {
+    const auto sg = states_of(g), sh = states_of(h);
+    if (sg.size() != sh.size()) return false;
+    for (Eigen::Index j = 0; j < sg.size(); ++j)
+      for (Eigen::Index i = 0; i < sg.size(); ++i)
+        if (A(sg(i), sg(j)) != A(sh(i), sh(j)) || S(sg(i), sg(j)) != S(sh(i), sh(j)) ||
+            Q(sg(i), sg(j)) != Q(sh(i), sh(j)))
+          return false;
+    return true;
+  };
+  for (int g = 0; g < groups; ++g) {
+    const auto states = states_of(g);
+    const Eigen::Index k = states.size();
+    int twin = 0;
+    while (twin < g && !same_data(g, twin)) ++twin;
+    if (twin < g) {
+      const auto twin_states = states_of(twin);
+      for (Eigen::Index j = 0; j < k; ++j)  // disjoint entries: no aliasing, no temporary
+        for (Eigen::Index i = 0; i < k; ++i) assembled_X_(states(i), states(j)) = assembled_X_(twin_states(i), twin_states(j));
+      ++report.repeated_groups;
+      continue;
+    }
+    Eigen::Map<Matrix> group_A(group_A_.data(), k, k), group_S(group_S_.data(), k, k),
+        group_Q(group_Q_.data(), k, k), group_X(group_X_.data(), k, k);
+    group_A = A(states, states);
+    group_S = S(states, states);
+    group_Q = Q(states, states);
+    CareReport part = schur_core(group_A, group_S, group_Q, options, group_X);
+    if (!part.ok()) {
+      std::ostringstream names;
+      for (Eigen::Index i = 0; i < k; ++i) names << (i == 0 ? "" : ", ") << states(i);
+      part.message = "decoupled group " + std::to_string(g + 1) + " of " + std::to_string(groups) + " (states " +
+                     names.str() + "): " + part.message;
+      part.decoupled_groups = groups;
+      return part;
+    }
+    assembled_X_(states, states) = group_X;
+    report.rcond_u11 = std::min(report.rcond_u11, part.rcond_u11);
+    report.closed_loop_spectral_abscissa =
+        std::max(report.closed_loop_spectral_abscissa, part.closed_loop_spectral_abscissa);
+  }
+  X = assembled_X_;
+  return finish_with_refinement(A, S, Q, options, X, std::move(report));
+}
+
+CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                  const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
+                                  Eigen::Ref<Matrix> X) {
+  CareReport report;
+  const Eigen::Index k = A.rows();
+  const int n = static_cast<int>(k);
   const int n2 = 2 * n;
+  Eigen::Map<Matrix> H(H_.data(), n2, n2), T(T_.data(), n2, n2), U(U_.data(), n2, n2), U11(U11_.data(), k, k),
+      Xt(Xt_.data(), k, k);
+  const auto wr = wr_.head(n2), wi = wi_.head(n2);
   // H = [[A, -S], [-Q, -A^T]]
-  H_.topLeftCorner(n_, n_) = A;
-  H_.topRightCorner(n_, n_) = -S;
-  H_.bottomLeftCorner(n_, n_) = -Q;
-  H_.bottomRightCorner(n_, n_) = -A.transpose();
-  const double h_norm = H_.norm();
+  H.topLeftCorner(k, k) = A;
+  H.topRightCorner(k, k) = -S;
+  H.bottomLeftCorner(k, k) = -Q;
+  H.bottomRightCorner(k, k) = -A.transpose();
+  const double h_norm = H.norm();
   // LAPACK must not see Inf/NaN (dgebal stops the process on them): finite
   // input can still overflow in S = B R^-1 B^T.
-  if (!H_.allFinite()) {
+  if (!H.allFinite()) {
     report.status = RiccatiStatus::NonFiniteIntermediate;
     report.message = "the Hamiltonian [[A, -S], [-Q, -A^T]] is not finite (S = B R^-1 B^T overflowed: ||S||_F = " +
                      format_number(S.norm()) + ")";
     return report;
   }
-  T_ = H_;
+  T = H;
   int ilo = 1;
   int ihi = n2;
   int info = 0;
-  if (options.balancing == Balancing::On) dgebal_("S", &n2, T_.data(), &n2, &ilo, &ihi, balance_scale_.data(), &info, 1);
+  if (options.balancing == Balancing::On) dgebal_("S", &n2, T.data(), &n2, &ilo, &ihi, balance_scale_.data(), &info, 1);
   const bool stabilizing = options.root == RootSign::Stabilizing;
   const int lwork = static_cast<int>(work_.size());
   int sdim = 0;
-  dgees_("V", "S", stabilizing ? &select_open_left_half_plane : &select_open_right_half_plane, &n2, T_.data(), &n2,
-         &sdim, wr_.data(), wi_.data(), U_.data(), &n2, work_.data(), &lwork, bwork_.data(), &info, 1, 1);
+  dgees_("V", "S", stabilizing ? &select_open_left_half_plane : &select_open_right_half_plane, &n2, T.data(), &n2,
+         &sdim, wr_.data(), wi_.data(), U.data(), &n2, work_.data(), &lwork, bwork_.data(), &info, 1, 1);
   if (info != 0 && info != n2 + 2) {
     report.status = RiccatiStatus::NotConverged;
     report.message = "real Schur decomposition of the Hamiltonian failed (dgees info = " + std::to_string(info) + ")";
@@ -105,26 +265,26 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
   }
   // Imaginary-axis test on all 2n eigenvalues.
   Eigen::Index closest = 0;
-  (wr_.cwiseAbs()).minCoeff(&closest);
+  (wr.cwiseAbs()).minCoeff(&closest);
   const double axis_tolerance = options.imaginary_axis_tolerance * h_norm;
-  if (std::abs(wr_(closest)) <= axis_tolerance || info == n2 + 2 || sdim != n) {
+  if (std::abs(wr(closest)) <= axis_tolerance || info == n2 + 2 || sdim != n) {
     report.status = RiccatiStatus::HamiltonianImaginaryAxis;
-    report.message = "Hamiltonian eigenvalue " + format_number(wr_(closest)) + (wi_(closest) < 0 ? " - " : " + ") +
-                     format_number(std::abs(wi_(closest))) + "i lies within " + format_number(axis_tolerance) +
+    report.message = "Hamiltonian eigenvalue " + format_number(wr(closest)) + (wi(closest) < 0 ? " - " : " + ") +
+                     format_number(std::abs(wi(closest))) + "i lies within " + format_number(axis_tolerance) +
                      " of the imaginary axis (tolerance " + format_number(options.imaginary_axis_tolerance) +
                      " * ||H||_F); " + std::to_string(sdim) + " of " + std::to_string(n2) +
                      " eigenvalues selected, need " + std::to_string(n);
     return report;
   }
   if (options.balancing == Balancing::On)
-    dgebak_("S", "R", &n2, &ilo, &ihi, balance_scale_.data(), &n, U_.data(), &n2, &info, 1, 1);
+    dgebak_("S", "R", &n2, &ilo, &ihi, balance_scale_.data(), &n, U.data(), &n2, &info, 1, 1);
   // X = U21 U11^-1  <=>  U11^T X^T = U21^T
-  U11_ = U_.topLeftCorner(n_, n_);
-  const double u11_norm = dlange_("1", &n, &n, U11_.data(), &n, nullptr, 1);
-  dgetrf_(&n, &n, U11_.data(), &n, ipiv_.data(), &info);
+  U11 = U.topLeftCorner(k, k);
+  const double u11_norm = dlange_("1", &n, &n, U11.data(), &n, nullptr, 1);
+  dgetrf_(&n, &n, U11.data(), &n, ipiv_.data(), &info);
   report.rcond_u11 = 0.0;
   if (info == 0) {
-    dgecon_("1", &n, U11_.data(), &n, &u11_norm, &report.rcond_u11, gecon_work_.data(), iwork_.data(), &info, 1);
+    dgecon_("1", &n, U11.data(), &n, &u11_norm, &report.rcond_u11, gecon_work_.data(), iwork_.data(), &info, 1);
   }
   if (!(report.rcond_u11 >= options.min_rcond_u11)) {
     report.status = RiccatiStatus::NoStabilizingSolution;
@@ -133,12 +293,12 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
                      format_number(options.min_rcond_u11);
     return report;
   }
-  Xt_ = U_.bottomLeftCorner(n_, n_).transpose();
-  dgetrs_("T", &n, &n, U11_.data(), &n, ipiv_.data(), Xt_.data(), &n, &info, 1);
-  X = 0.5 * (Xt_ + Xt_.transpose());
-  const auto selected = wr_.head(n_);
+  Xt = U.bottomLeftCorner(k, k).transpose();
+  dgetrs_("T", &n, &n, U11.data(), &n, ipiv_.data(), Xt.data(), &n, &info, 1);
+  X = 0.5 * (Xt + Xt.transpose());
+  const auto selected = wr.head(k);
   report.closed_loop_spectral_abscissa = stabilizing ? selected.maxCoeff() : -selected.minCoeff();
-  return finish(A, S, Q, options, X, std::move(report));
+  return report;
 }
 
 CareReport CareSolver::solve_newton(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,

@@ -17,6 +17,19 @@
 // Newton–Kleinman from a given X0, falling back to the Schur method when it
 // does not converge to the requested root (report.fell_back).
 //
+// Decoupled problems (CareOptions::decoupling): when A, S and Q couple the
+// states only within disjoint groups (block diagonal up to a permutation: the
+// quadrotor's translation subsystem is three independent axes), the CARE is
+// one CARE per group, and both roots are block diagonal in the groups (the
+// block-diagonal assembly of the groups' roots solves the CARE and has the
+// requested closed-loop spectrum; each root is unique). The Schur method then
+// orders one 2k x 2k Hamiltonian per group of k states instead of the 2n x 2n
+// one: O(sum k^3) instead of O(n^3). The groups are the connected components
+// of the graph with an edge i - j wherever A, S or Q has a nonzero (i, j) or
+// (j, i) entry: an O(n^2) scan. A group whose A, S and Q equal an earlier
+// group's, entry for entry, gets a copy of that group's root
+// (report.repeated_groups).
+//
 // The solver owns its workspace; after the first call at a given n a solve
 // does not allocate (failure messages excepted).
 
@@ -30,12 +43,17 @@
 namespace qsddre::riccati {
 
 enum class Balancing { Off, On };
+enum class Decoupling { Off, On };
 
 struct CareOptions {
   RootSign root = RootSign::Stabilizing;
   /// On by default: dgebal scaling of H (the orientation Hamiltonian, with
   /// ||S|| ~ 4e4 against ||Q|| ~ 2, loses ~6 digits without it).
   Balancing balancing = Balancing::On;
+  /// On by default: split a CARE whose states fall into uncoupled groups into
+  /// one CARE per group (see the top of this file). Off solves the 2n x 2n
+  /// Hamiltonian whatever its structure.
+  Decoupling decoupling = Decoupling::On;
   /// A Hamiltonian eigenvalue with |Re lambda| <= tol * ||H||_F counts as on
   /// the imaginary axis. Default 100 eps: indistinguishable from the axis at
   /// working precision (a backward-stable Schur form perturbs a simple
@@ -49,6 +67,11 @@ struct CareOptions {
   /// U11 with reciprocal condition number below this is treated as singular.
   double min_rcond_u11 = 1e3 * std::numeric_limits<double>::epsilon();
   int max_newton_iterations = 30;
+  /// Schur method: a root whose relative residual exceeds
+  /// max_relative_residual gets up to this many Newton steps in correction
+  /// form (care.cpp, finish_with_refinement) before it is reported
+  /// InaccurateResult; 0 = none. Each step costs one Lyapunov solve.
+  int max_refinement_steps = 3;
   /// Newton stops when ||X_{k+1} - X_k||_F <= tol ||X_{k+1}||_F (quadratic
   /// convergence: the iterate after such a step is accurate to rounding).
   double newton_step_tolerance = 1e-12;
@@ -61,11 +84,14 @@ struct CareReport {
   RiccatiStatus status = RiccatiStatus::Success;
   std::string message;  ///< empty on success; names the quantity and its value otherwise
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< ||res||_F / ||X||_F
-  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< dgecon, 1-norm (Schur only)
+  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< dgecon, 1-norm (Schur only; min over groups)
+  int decoupled_groups = 1;  ///< independent CAREs the Schur method split the problem into (Decoupling::On)
+  int repeated_groups = 0;   ///< of those, groups identical to an earlier one, whose root was copied
   /// Spectral abscissa of the matrix that must be stable: A - S X for the
   /// stabilising root, -(A - S X) for the anti-stabilising one (< 0 = as requested).
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;      ///< Newton iterations (0 for Schur)
+  int refinement_steps = 0;  ///< Newton refinement steps taken after the Schur method (max_refinement_steps)
   bool fell_back = false;  ///< Newton (or the sign method) did not converge; result is from the Schur method
   bool warm_started = false;  ///< started from the previous root (Newton–Kleinman)
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
@@ -77,7 +103,8 @@ class CareSolver {
   explicit CareSolver(Eigen::Index n = 0) { resize(n); }
   void resize(Eigen::Index n);
 
-  /// Ordered Schur method. X is written only on success.
+  /// Ordered Schur method. X is written when a root was computed: on success,
+  /// and on InaccurateResult (the root that failed the residual check).
   CareReport solve_schur(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                          const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X);
 
@@ -98,14 +125,28 @@ class CareSolver {
                            const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X);
 
  private:
+  /// Groups of mutually coupled states (see the top of this file): fills
+  /// group_states_ (states ordered by group) and group_start_; returns the count.
+  int find_decoupled_groups(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                            const Eigen::Ref<const Matrix>& Q);
+  /// The ordered Schur method on one k x k CARE (k <= n_, in the workspace's
+  /// leading entries); X written only on success; no residual check.
+  CareReport schur_core(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                        const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X);
+  /// finish(), then Newton refinement of an InaccurateResult root.
+  CareReport finish_with_refinement(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                    const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
+                                    Eigen::Ref<Matrix> X, CareReport report);
   CareReport finish(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                     const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X,
                     CareReport report);
 
   Eigen::Index n_ = -1;
   Matrix H_, T_, U_, U11_, Xt_, residual_, work_nn_, closed_loop_, lyap_rhs_, X_iter_, X_next_, A_negated_;
+  Matrix group_A_, group_S_, group_Q_, group_X_, assembled_X_;  // one group's CARE; the assembled root
   Eigen::VectorXd wr_, wi_, work_, balance_scale_, gecon_work_;
   Eigen::VectorXi bwork_, ipiv_, iwork_;
+  Eigen::VectorXi group_parent_, group_states_, group_start_, group_of_root_;
   LyapunovSolver lyapunov_;
 };
 

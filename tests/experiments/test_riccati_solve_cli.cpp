@@ -153,6 +153,23 @@ TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
       EXPECT_NE(err_.find(std::string("care-schur (") + root + " root)"), std::string::npos) << err_;
     }
   }
+  // Two uncoupled copies of the second scalar CARE: two decoupled groups, the
+  // second's root copied; the report says so on stderr.
+  write("a.txt", "-2 0\n0 -2\n");
+  write("b.txt", "1 0\n0 1\n");
+  write("q.txt", "3 0\n0 3\n");
+  write("r.txt", "1 0\n0 1\n");
+  ASSERT_EQ(run("--solver steady-state --root stabilizing " + scalar_inputs()), 0) << err_;
+  const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
+  ASSERT_EQ(X.rows(), 2);
+  EXPECT_NEAR(X(1, 1), -2 + std::sqrt(7.0), 1e-13);
+  EXPECT_EQ(X(0, 1), 0.0);
+  EXPECT_NE(err_.find("decoupled_groups: 2 (1 copied from an identical group)"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("newton_refinement_steps: 0"), std::string::npos) << err_;
+  write("a.txt", "-2\n");
+  write("b.txt", "1\n");
+  write("q.txt", "3\n");
+  write("r.txt", "1\n");
   // Without --root, steady-state is the stabilizing root through the finite-horizon interface.
   ASSERT_EQ(run("--solver steady-state " + scalar_inputs()), 0) << err_;
   EXPECT_NEAR(qsddre::experiments::parse_matrix_text(out_, "stdout")(0, 0), -2 + std::sqrt(7.0), 1e-13);

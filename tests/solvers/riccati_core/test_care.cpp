@@ -9,7 +9,9 @@
 #include <array>
 #include <cmath>
 #include <ostream>
+#include <random>
 #include <utility>
+#include <vector>
 
 #include "solvers/riccati/care.hpp"
 #include "solvers/riccati/care_sign.hpp"
@@ -22,6 +24,7 @@ using Eigen::MatrixXd;
 using qsddre::riccati::Balancing;
 using qsddre::riccati::CareOptions;
 using qsddre::riccati::CareSolver;
+using qsddre::riccati::Decoupling;
 using qsddre::riccati::RiccatiStatus;
 using qsddre::riccati::RootSign;
 
@@ -29,9 +32,6 @@ struct CarexCase {
   const char* name;
   MatrixXd A, B, Q, R;
   int scipy_min_decimal;  ///< SciPy's demanded decimals of |residual| entries; -1 = SciPy marks it failing
-  /// Set where our Schur method refuses (InaccurateResult) a case SciPy
-  /// passes: the reason, reported as a skip while the refusal persists.
-  const char* schur_known_shortfall = nullptr;
 };
 
 // gtest prints a failing parameter with this instead of its bytes.
@@ -176,11 +176,7 @@ CarexCase carex18_heat_flow() {
   }
   const Eigen::VectorXd c = b;  // the output is measured on the input's interval
   const Eigen::LLT<MatrixXd> mass_factor(mass);
-  return {"carex18", mass_factor.solve(stiffness), mass_factor.solve(b), c * c.transpose(), mat(1, 1, {1}), 12,
-          "the root meets SciPy's demand (max |res_ij| ~ 4e-13 < 1.5e-12), but CareSolver's acceptance test "
-          "||res||_F / max(||X||_F, ||Q||_F) = 1.1e-8 > 1e-8 refuses it: ||X||_F ~ 7e-4 is small against "
-          "||A||_F ~ 6e3, so normalising by ||X|| alone overstates the error (||res||_F / (||Q||_F + "
-          "2 ||A||_F ||X||_F + ||S||_F ||X||_F^2) ~ 1e-12)"};
+  return {"carex18", mass_factor.solve(stiffness), mass_factor.solve(b), c * c.transpose(), mat(1, 1, {1}), 12};
 }
 
 // Hench et al. 1995, l = 30 coupled masses (mass 4, damping 4, spring 1):
@@ -423,9 +419,6 @@ TEST_P(Carex, ReachesScipyAccuracyOrReportsFailure) {
                  std::string(to_string(report.status)) + " " + report.message);
     // SciPy balances by default; its accuracy is demanded of our balanced solve.
     if (c.scipy_min_decimal >= 0 && balancing == Balancing::On) {
-      if (c.schur_known_shortfall != nullptr && report.status == RiccatiStatus::InaccurateResult)
-        GTEST_SKIP() << c.name << ", known shortfall against SciPy: " << c.schur_known_shortfall << " ["
-                     << report.message << "]";
       ASSERT_TRUE(report.ok());
       // SciPy: assert_array_almost_equal(res, 0, decimal=d) <=> max |res_ij| < 1.5 * 10^-d
       EXPECT_LT(scipy_residual(c, X).cwiseAbs().maxCoeff(), 1.5 * std::pow(10.0, -c.scipy_min_decimal));
@@ -452,6 +445,36 @@ INSTANTIATE_TEST_SUITE_P(ScipyCases, Carex, ::testing::ValuesIn(carex_cases()),
 // --gtest_also_run_disabled_tests --gtest_filter='*carex20*'.
 INSTANTIATE_TEST_SUITE_P(DISABLED_ScipyLargeCases, Carex, ::testing::Values(carex20_rotating_axle()),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Care, NewtonRefinementRescuesTheSchurRootOfCarex18) {
+  // CAREX 18: ||X||_F ~ 7e-4 against ||A||_F ~ 6e3. The Schur root's residual
+  // relative to ||X|| is ~1.2e-8, just above the 1e-8 check; one Newton step
+  // in correction form brings it to rounding level.
+  const CarexCase c = carex18_heat_flow();
+  const MatrixXd S = c.B * c.R.lu().solve(c.B.transpose());
+  CareSolver care;
+  CareOptions unrefined;
+  unrefined.max_refinement_steps = 0;
+  MatrixXd X_schur(100, 100), X(100, 100);
+  const auto refused = care.solve_schur(c.A, S, c.Q, unrefined, X_schur);
+  ASSERT_EQ(refused.status, RiccatiStatus::InaccurateResult) << refused.message;
+  EXPECT_GT(refused.relative_residual, 1e-8);
+  const auto report = care.solve_schur(c.A, S, c.Q, {}, X);
+  ASSERT_TRUE(report.ok()) << report.message;
+  EXPECT_EQ(report.refinement_steps, 1);
+  // Independent residual (SciPy's formula): 100x below the check, and the
+  // step a correction of the Schur root, not a jump to another root (the
+  // first-order error of a root with residual r is ~ r ||X|| / sep).
+  EXPECT_LE(scipy_residual(c, X).norm() / X.norm(), 1e-10);
+  EXPECT_LE((X - X_schur).norm(), 1e-6 * X.norm());
+  // A threshold no root can meet: refinement stops when the residual stops
+  // falling and the refusal names both residuals.
+  CareOptions impossible;
+  impossible.max_relative_residual = 0.0;
+  const auto still_refused = care.solve_schur(c.A, S, c.Q, impossible, X);
+  EXPECT_EQ(still_refused.status, RiccatiStatus::InaccurateResult);
+  EXPECT_NE(still_refused.message.find("Newton refinement steps"), std::string::npos) << still_refused.message;
+}
 
 TEST(Care, NegativeRootSpellingsAgree) {
   // AntiStabilizing root of (A) vs the paper's -K_n^+ (stabilising root of -A):
@@ -536,6 +559,88 @@ TEST(Care, UnstabilisableModeGivesNoStabilizingSolution) {
   EXPECT_NE(mirrored.message.find("anti-stable invariant subspace"), std::string::npos) << mirrored.message;
 }
 
+TEST(Care, DecoupledGroupsAreTheConnectedComponentsOfTheCouplingGraph) {
+  // 300 random sparse coupling graphs on 12 states, each edge i - j placed in
+  // A, S or Q at random (one direction only in A). Reference: the components
+  // by a breadth-first search written here. The decoupled root must have
+  // exact zeros between components and equal the whole-Hamiltonian root.
+  const int n = 12;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> state(0, n - 1), where(0, 3), edge_count(0, 14);
+  std::uniform_real_distribution<double> weight(0.1, 0.5);
+  for (int trial = 0; trial < 300; ++trial) {
+    MatrixXd A = -2.0 * MatrixXd::Identity(n, n), S = MatrixXd::Identity(n, n), Q = MatrixXd::Identity(n, n);
+    Eigen::MatrixXi adjacent = Eigen::MatrixXi::Identity(n, n);
+    for (int e = edge_count(rng); e > 0; --e) {
+      const int i = state(rng), j = state(rng);
+      const double w = weight(rng);
+      switch (where(rng)) {
+        case 0: A(i, j) += w; break;
+        case 1: A(j, i) += w; break;
+        case 2: S(i, j) += 0.1 * w, S(j, i) += 0.1 * w; break;
+        default: Q(i, j) += 0.1 * w, Q(j, i) += 0.1 * w; break;
+      }
+      adjacent(i, j) = adjacent(j, i) = 1;
+    }
+    std::vector<int> component(n, -1);
+    int components = 0;
+    for (int start = 0; start < n; ++start) {
+      if (component[start] >= 0) continue;
+      std::vector<int> frontier = {start};
+      component[start] = components;
+      while (!frontier.empty()) {
+        const int i = frontier.back();
+        frontier.pop_back();
+        for (int j = 0; j < n; ++j)
+          if (adjacent(i, j) != 0 && component[j] < 0) {
+            component[j] = components;
+            frontier.push_back(j);
+          }
+      }
+      ++components;
+    }
+    CareSolver care;
+    MatrixXd X(n, n), X_whole(n, n);
+    const auto report = care.solve_schur(A, S, Q, {}, X);
+    ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.message;
+    EXPECT_EQ(report.decoupled_groups, components) << "trial " << trial;
+    CareOptions whole;
+    whole.decoupling = Decoupling::Off;
+    ASSERT_TRUE(care.solve_schur(A, S, Q, whole, X_whole).ok());
+    // Diagonally dominant, S = Q ~ I: well conditioned, both routes to ~100 eps.
+    EXPECT_MATRIX_NEAR(X, X_whole, 1e-13) << "trial " << trial;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (component[i] != component[j]) {
+          EXPECT_EQ(X(i, j), 0.0) << "trial " << trial << " (" << i << ", " << j << ")";
+        }
+  }
+}
+
+TEST(Care, FailureInOneDecoupledGroupNamesTheGroupAndItsStates) {
+  // States 0 and 2 form a solvable double integrator; state 1 is x' = x with
+  // no input and no weight (unstabilisable): group 2 of 2 fails, nothing written.
+  MatrixXd A = MatrixXd::Zero(3, 3), S = MatrixXd::Zero(3, 3), Q = MatrixXd::Identity(3, 3);
+  A(0, 2) = 1;
+  A(1, 1) = 1;
+  S(2, 2) = 1;
+  Q(1, 1) = 0;
+  CareSolver care;
+  MatrixXd X = MatrixXd::Constant(3, 3, 7.0);
+  const auto report = care.solve_schur(A, S, Q, {}, X);
+  EXPECT_EQ(report.status, RiccatiStatus::NoStabilizingSolution);
+  EXPECT_EQ(report.decoupled_groups, 2);
+  EXPECT_NE(report.message.find("decoupled group 2 of 2 (states 1): basis U11"), std::string::npos)
+      << report.message;
+  EXPECT_MATRIX_NEAR(X, MatrixXd::Constant(3, 3, 7.0), 0.0);
+  // Coupling state 1 to state 0 through Q makes it one group of 3: the same
+  // failure, reported for the whole problem.
+  Q(0, 1) = Q(1, 0) = 0.1;
+  const auto coupled = care.solve_schur(A, S, Q, {}, X);
+  EXPECT_EQ(coupled.decoupled_groups, 1);
+  EXPECT_EQ(coupled.message.find("decoupled group"), std::string::npos) << coupled.message;
+}
+
 TEST(Care, InaccurateResultWhenResidualExceedsThreshold) {
   const auto p = qsddre::testing::random_stabilizable_problem(6, 2, 3);
   const MatrixXd S = qsddre::testing::input_weight_s(p.B, p.R);
@@ -560,6 +665,22 @@ TEST(Care, ReportsDiagnostics) {
   const Eigen::VectorXcd poles = (p.A - S * X).eigenvalues();
   EXPECT_NEAR(r.closed_loop_spectral_abscissa, poles.real().maxCoeff(), 1e-12);
   EXPECT_EQ(r.iterations, 0);
+  // Decoupled: each axis is x = [p, v], A = [[0, 1], [0, -a]], b = [0, 1],
+  // Q = diag(q_p, q_v), R = 1. Entry by entry the CARE gives x12^2 = q_p,
+  // x22^2 + 2 a x22 = 2 x12 + q_v, x11 = x12 (a + x22); the stabilising root
+  // takes the positive square roots.
+  EXPECT_EQ(r.decoupled_groups, 3);
+  const double a = -p.A(3, 3), q_p = p.Q(0, 0), q_v = p.Q(3, 3);
+  const double x12 = std::sqrt(q_p), x22 = -a + std::sqrt(a * a + 2 * x12 + q_v), x11 = x12 * (a + x22);
+  MatrixXd expected = MatrixXd::Zero(6, 6);
+  for (int axis = 0; axis < 3; ++axis) {
+    expected(axis, axis) = x11;
+    expected(axis, axis + 3) = expected(axis + 3, axis) = x12;
+    expected(axis + 3, axis + 3) = x22;
+  }
+  // A 4 x 4 Hamiltonian per axis with rcond(U11) ~ 0.5: the root to ~10 eps.
+  EXPECT_MATRIX_NEAR(X, expected, 1e-14);
+  EXPECT_LT(r.relative_residual, 1e-15);
 }
 
 }  // namespace

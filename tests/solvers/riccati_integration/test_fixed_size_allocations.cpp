@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "solvers/riccati/care.hpp"
 #include "solvers/riccati/finite_horizon_solver.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
@@ -46,6 +47,24 @@ TEST(FixedSizeAllocations, RiccatiSolversDoNotAllocatePerCall) {
   for (const char* name : {"backward-cvode", "backward-rk4", "state-transition", "state-transition-stepped"}) {
     auto solver = qsddre::riccati::riccati_solver_registry<6, 3>().create(name);
     EXPECT_EQ(allocations_of_one_solve(*solver, orientation, 0.5), 0) << name;
+  }
+}
+
+// CareSolver (dynamic size) promises the same after its first call at a given
+// n: on a coupled problem (orientation along the trajectory) and on one split
+// into decoupled groups with copies of identical groups (translation).
+TEST(FixedSizeAllocations, CareSolverDoesNotAllocatePerCallOnceSized) {
+  for (const auto& problem : {qsddre::testing::translation_problem(), qsddre::testing::orientation_along_trajectory(0.37)}) {
+    const auto p = qsddre::testing::to_dynamic(problem);
+    const Eigen::MatrixXd S = qsddre::testing::input_weight_s(p.B, p.R);
+    qsddre::riccati::CareSolver care(6);
+    Eigen::MatrixXd X(6, 6);
+    (void)care.solve_schur(p.A, S, p.Q, {}, X);
+    const long before = g_allocations.load();
+    const auto report = care.solve_schur(p.A, S, p.Q, {}, X);
+    const long count = g_allocations.load() - before;
+    EXPECT_TRUE(report.ok()) << report.message;
+    EXPECT_EQ(count, 0) << "groups " << report.decoupled_groups;
   }
 }
 
