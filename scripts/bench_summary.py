@@ -143,7 +143,8 @@ def per_step_rows(entries):
 
 def slicot_rows(entries):
     rows = []
-    pairs = [("care-schur", "slicot-sb02md"), ("care-schur-unbalanced", "slicot-sb02md"),
+    pairs = [("care-schur", "slicot-sb02md"), ("care-schur-coupled", "slicot-sb02md"),
+             ("care-schur-unbalanced", "slicot-sb02md"),
              ("lyapunov-bartels-stewart", "slicot-sb03md")]
     for ours, theirs in pairs:
         for name in (ours, theirs):
