@@ -55,14 +55,16 @@ struct CareOptions {
   /// Hamiltonian whatever its structure.
   Decoupling decoupling = Decoupling::On;
   /// A Hamiltonian eigenvalue with |Re lambda| <= tol * ||H||_F counts as on
-  /// the imaginary axis. Default 100 eps: indistinguishable from the axis at
-  /// working precision (a backward-stable Schur form perturbs a simple
-  /// eigenvalue by ~eps ||H||). Larger values reject solvable CAREX cases
+  /// the imaginary axis (H: the Hamiltonian that is ordered, a decoupled
+  /// group's when the problem is split). Default 100 eps: indistinguishable
+  /// from the axis at working precision (a backward-stable Schur form
+  /// perturbs a simple eigenvalue by ~eps ||H||). Larger values reject solvable CAREX cases
   /// (carex 13: ||H|| ~ 1e12; carex 14: |Re lambda| ~ 5e-13 yet well solvable);
   /// defective axis eigenvalues (perturbed by ~sqrt(eps)) are caught by the
   /// residual check instead.
   double imaginary_axis_tolerance = 100.0 * std::numeric_limits<double>::epsilon();
-  /// Own accuracy check: a relative residual above this is InaccurateResult.
+  /// Own accuracy check: a relative residual above this is InaccurateResult
+  /// (the Schur method first tries max_refinement_steps Newton steps).
   double max_relative_residual = 1e-8;
   /// U11 with reciprocal condition number below this is treated as singular.
   double min_rcond_u11 = 1e3 * std::numeric_limits<double>::epsilon();
