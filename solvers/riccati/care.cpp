@@ -74,6 +74,18 @@ CareReport CareSolver::finish(const Eigen::Ref<const Matrix>& A, const Eigen::Re
   return report;
 }
 
+double CareSolver::closed_loop_lyapunov(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                                        const Eigen::Ref<const Matrix>& X, const Eigen::Ref<const Matrix>& C,
+                                        RootSign root, Eigen::Ref<Matrix> Y) {
+  closed_loop_ = A;
+  closed_loop_.noalias() -= S * X;
+  work_nn_ = closed_loop_.transpose();
+  if (!lyapunov_.solve(work_nn_, C, Y).ok()) return std::numeric_limits<double>::quiet_NaN();
+  // The Schur form of Ac^T gives the closed-loop spectrum of X.
+  const auto& eigenvalues_real = lyapunov_.eigenvalues_real();
+  return root == RootSign::Stabilizing ? eigenvalues_real.maxCoeff() : -eigenvalues_real.minCoeff();
+}
+
 CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                                               const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
                                               Eigen::Ref<Matrix> X, CareReport report) {
@@ -85,27 +97,19 @@ CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A,
   // computed relative to its own size, not to X's: rounding in the Schur root
   // is removed even where ||X|| is small against ||A|| (CAREX 18). residual_
   // holds R(X) from finish().
-  const bool stabilizing = options.root == RootSign::Stabilizing;
   const double unrefined_residual = report.relative_residual;
   double best_residual = unrefined_residual;
   X_iter_ = X;
   for (int step = 1; step <= options.max_refinement_steps; ++step) {
-    closed_loop_ = A;
-    closed_loop_.noalias() -= S * X_iter_;
-    work_nn_ = closed_loop_.transpose();
-    if (!lyapunov_.solve(work_nn_, residual_, X_next_).ok()) break;
-    const double abscissa =
-        stabilizing ? lyapunov_.eigenvalues_real().maxCoeff() : -lyapunov_.eigenvalues_real().minCoeff();
-    if (!(abscissa < 0.0)) break;  // not (or no longer) the requested root's closed loop
-    X_next_ += X_iter_;
-    work_nn_ = X_next_.transpose();
-    X_next_ = 0.5 * (X_next_ + work_nn_);
+    const double abscissa = closed_loop_lyapunov(A, S, X_iter_, residual_, options.root, X_next_);  // X_next_ = D
+    if (!(abscissa < 0.0)) break;  // no solution, or not (no longer) the requested root's closed loop
+    X_next_ += X_iter_;  // D and X_iter_ exactly symmetric, so is their sum
     const double residual = relative_residual(A, S, Q, X_next_);  // residual_ = R(X_next_)
     if (!(residual < best_residual)) break;  // rounding level reached: no further gain
     best_residual = residual;
     X_iter_ = X_next_;
     report.refinement_steps = step;
-    report.closed_loop_spectral_abscissa = abscissa;
+    report.closed_loop_spectral_abscissa = abscissa;  // of the iterate the step started from
     if (residual <= options.max_relative_residual) break;
   }
   if (report.refinement_steps == 0) return report;
@@ -307,7 +311,6 @@ CareReport CareSolver::solve_newton(const Eigen::Ref<const Matrix>& A, const Eig
   resize(A.rows());
   check_shapes(n_, A, S, Q, X.rows(), X.cols());
   check_shapes(n_, A, S, Q, X0.rows(), X0.cols());
-  const bool stabilizing = options.root == RootSign::Stabilizing;
   X_iter_ = X0;
   int iteration = 0;
   bool converged = false;
@@ -315,17 +318,11 @@ CareReport CareSolver::solve_newton(const Eigen::Ref<const Matrix>& A, const Eig
   while (iteration < options.max_newton_iterations) {
     ++iteration;
     // Kleinman: (A - S X_k)^T X + X (A - S X_k) + Q + X_k S X_k = 0
-    closed_loop_ = A;
-    closed_loop_.noalias() -= S * X_iter_;
     work_nn_.noalias() = S * X_iter_;
     lyap_rhs_ = Q;
     lyap_rhs_.noalias() += X_iter_.transpose() * work_nn_;
-    work_nn_ = closed_loop_.transpose();
-    const LyapunovReport lyap = lyapunov_.solve(work_nn_, lyap_rhs_, X_next_);
-    if (!lyap.ok()) break;
-    // The Schur form of (A - S X_k)^T gives the closed-loop spectrum of the iterate.
-    abscissa = stabilizing ? lyapunov_.eigenvalues_real().maxCoeff() : -lyapunov_.eigenvalues_real().minCoeff();
-    if (!(abscissa < 0.0)) break;  // iterate left the requested root's basin: Newton would find another root
+    abscissa = closed_loop_lyapunov(A, S, X_iter_, lyap_rhs_, options.root, X_next_);
+    if (!(abscissa < 0.0)) break;  // no solution, or the iterate left the requested root's basin
     const double step = (X_next_ - X_iter_).norm();
     X_iter_ = X_next_;
     if (!std::isfinite(step)) break;

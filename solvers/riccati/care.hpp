@@ -135,6 +135,13 @@ class CareSolver {
   /// leading entries); X written only on success; no residual check.
   CareReport schur_core(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                         const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X);
+  /// Ac^T Y + Y Ac + C = 0 with Ac = A - S X: the Lyapunov solve of a
+  /// Newton–Kleinman step and of a refinement step. Returns the spectral
+  /// abscissa of the matrix that must be stable for `root` (Ac, or -Ac for
+  /// the anti-stabilising root); NaN when the Lyapunov solve fails.
+  double closed_loop_lyapunov(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
+                              const Eigen::Ref<const Matrix>& X, const Eigen::Ref<const Matrix>& C, RootSign root,
+                              Eigen::Ref<Matrix> Y);
   /// finish(), then Newton refinement of an InaccurateResult root.
   CareReport finish_with_refinement(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                                     const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
