@@ -162,8 +162,8 @@ TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
   ASSERT_EQ(run("--solver steady-state --root stabilizing " + scalar_inputs()), 0) << err_;
   const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
   ASSERT_EQ(X.rows(), 2);
-  EXPECT_NEAR(X(1, 1), -2 + std::sqrt(7.0), 1e-13);
-  EXPECT_EQ(X(0, 1), 0.0);
+  EXPECT_NEAR(X(1, 1), -2 + std::sqrt(7.0), 1e-13);  // as above: a 2x2 Hamiltonian, rounding only
+  EXPECT_EQ(X(0, 1), 0.0);                            // uncoupled groups: exactly 0
   EXPECT_NE(err_.find("decoupled_groups: 2 (1 copied from an identical group)"), std::string::npos) << err_;
   EXPECT_NE(err_.find("newton_refinement_steps: 0"), std::string::npos) << err_;
   write("a.txt", "-2\n");

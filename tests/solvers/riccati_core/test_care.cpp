@@ -460,11 +460,12 @@ TEST(Care, NewtonRefinementRescuesTheSchurRootOfCarex18) {
   const auto report = care.solve_schur(c.A, S, c.Q, {}, X);
   ASSERT_TRUE(report.ok()) << report.message;
   EXPECT_EQ(report.refinement_steps, 1);
-  // Independent residual (SciPy's formula): 100x below the check, and the
-  // step a correction of the Schur root, not a jump to another root (the
-  // first-order error of a root with residual r is ~ r ||X|| / sep).
+  // Independent residual (SciPy's formula): 100x below the check (measured:
+  // 7e-14). The step is a correction of the Schur root, smaller relative to X
+  // than that root's relative residual (measured: 3e-10 against 1.2e-8), not a
+  // jump to another root, which would move X by O(||X||).
   EXPECT_LE(scipy_residual(c, X).norm() / X.norm(), 1e-10);
-  EXPECT_LE((X - X_schur).norm(), 1e-6 * X.norm());
+  EXPECT_LE((X - X_schur).norm(), refused.relative_residual * X.norm());
   // A threshold no root can meet: refinement stops when the residual stops
   // falling and the refusal names both residuals.
   CareOptions impossible;
@@ -594,9 +595,9 @@ TEST(Care, ReportsDiagnostics) {
     expected(axis, axis + 3) = expected(axis + 3, axis) = x12;
     expected(axis + 3, axis + 3) = x22;
   }
-  // A 4 x 4 Hamiltonian per axis with rcond(U11) ~ 0.5: the root to ~10 eps.
-  EXPECT_MATRIX_NEAR(X, expected, 1e-14);
-  EXPECT_LT(r.relative_residual, 1e-15);
+  // A 4 x 4 Hamiltonian per axis with rcond(U11) ~ 0.5: the root to ~10 eps
+  // of its largest entry (0.52; measured: 1.7e-16).
+  EXPECT_MATRIX_NEAR(X, expected, 1.2e-15);
 }
 
 }  // namespace

@@ -68,8 +68,9 @@ TEST(Care, DecoupledGroupsAreTheConnectedComponentsOfTheCouplingGraph) {
     CareOptions whole;
     whole.decoupling = Decoupling::Off;
     ASSERT_TRUE(care.solve_schur(A, S, Q, whole, X_whole).ok());
-    // Diagonally dominant, S = Q ~ I: well conditioned, both routes to ~100 eps.
-    EXPECT_MATRIX_NEAR(X, X_whole, 1e-13) << "trial " << trial;
+    // Diagonally dominant, S = Q ~ I, |X_ij| <= ~0.3: well conditioned, both
+    // orderings backward stable, so they agree to ~100 eps (measured: 4e-15).
+    EXPECT_MATRIX_NEAR(X, X_whole, 2e-14) << "trial " << trial;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         if (component[i] != component[j]) {
