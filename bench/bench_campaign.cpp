@@ -5,10 +5,10 @@
 // subsystems) on 1 and 2 threads, and for the campaign's whole controller
 // list on 2 threads. Target: 10 000 runs in < 10 min, i.e. >= 16.7 runs/s.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <ctime>
 #include <filesystem>
-#include <unistd.h>
 
 #include "experiments/campaign/campaign.hpp"
 #include "experiments/campaign/campaign_executor.hpp"
@@ -51,12 +51,17 @@ void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) 
 
 const bool registered = [] {
   for (unsigned threads : {1u, 2u})
-    benchmark::RegisterBenchmark(("standard_campaign/sddre-lyapunov-negative-rk4/threads:" + std::to_string(threads)).c_str(),
-                                 [threads](benchmark::State& st) { campaign_runs(st, true, threads); })
-        ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark(
+        ("standard_campaign/sddre-lyapunov-negative-rk4/threads:" + std::to_string(threads)).c_str(),
+        [threads](benchmark::State& st) { campaign_runs(st, true, threads); })
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime()
+        ->Iterations(1);
   benchmark::RegisterBenchmark("standard_campaign/all-controllers/threads:2",
                                [](benchmark::State& st) { campaign_runs(st, false, 2); })
-      ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime()
+      ->Iterations(1);
   return true;
 }();
 

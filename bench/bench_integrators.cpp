@@ -45,10 +45,15 @@ void one_interval(benchmark::State& state, const char* integrator_name) {
     t = t < 10.0 ? t + 1e-3 : 0.0;  // keep t small: intervals stay 1 ms to ~1e-13
     benchmark::DoNotOptimize(x.data());
   }
-  state.counters["rhs_evals"] = benchmark::Counter(static_cast<double>(rhs_evaluations), benchmark::Counter::kAvgIterations);
+  state.counters["rhs_evals"] =
+      benchmark::Counter(static_cast<double>(rhs_evaluations), benchmark::Counter::kAvgIterations);
 }
-void BM_Rk4OneControlInterval(benchmark::State& state) { one_interval(state, "rk4"); }
-void BM_CvodeOneControlInterval(benchmark::State& state) { one_interval(state, "cvode"); }
+void BM_Rk4OneControlInterval(benchmark::State& state) {
+  one_interval(state, "rk4");
+}
+void BM_CvodeOneControlInterval(benchmark::State& state) {
+  one_interval(state, "cvode");
+}
 BENCHMARK(BM_Rk4OneControlInterval);
 BENCHMARK(BM_CvodeOneControlInterval);
 
@@ -69,9 +74,15 @@ void solve_vs_horizon(benchmark::State& state, const char* solver_name) {
   state.counters["rhs_evals"] = static_cast<double>(result.diagnostics.rhs_evaluations);
   state.SetLabel(state.range(1) == 0 ? "translation" : "orientation");
 }
-void BM_BackwardRk4(benchmark::State& state) { solve_vs_horizon(state, "backward-rk4"); }
-void BM_BackwardCvode(benchmark::State& state) { solve_vs_horizon(state, "backward-cvode"); }
-void BM_StateTransitionStepped(benchmark::State& state) { solve_vs_horizon(state, "state-transition-stepped"); }
+void BM_BackwardRk4(benchmark::State& state) {
+  solve_vs_horizon(state, "backward-rk4");
+}
+void BM_BackwardCvode(benchmark::State& state) {
+  solve_vs_horizon(state, "backward-cvode");
+}
+void BM_StateTransitionStepped(benchmark::State& state) {
+  solve_vs_horizon(state, "state-transition-stepped");
+}
 
 void horizons(benchmark::internal::Benchmark* b) {
   for (int subsystem : {0, 1})

@@ -23,8 +23,9 @@ struct Variant {
 
 const std::vector<Variant>& variants() {
   static const std::vector<Variant> v = {
-      {"baseline", "A_o block Q(2:4,2:4) (no 1/2), B_t = [0; I] (u_t an acceleration), hover identity in A_t, "
-                   "gyroscopic rate block, e_q = -q_des (x) q*",
+      {"baseline",
+       "A_o block Q(2:4,2:4) (no 1/2), B_t = [0; I] (u_t an acceleration), hover identity in A_t, "
+       "gyroscopic rate block, e_q = -q_des (x) q*",
        [](qc::ControllerOptions&) {}},
       {"a_o_exact_half", "A_o block 1/2 Q(2:4,2:4), exact Eq. (4)",
        [](qc::ControllerOptions& o) { o.sdc.quaternion_rate_factor = qq::QuaternionRateFactor::Exact; }},
@@ -47,9 +48,8 @@ qe::ExperimentOutput run(const qe::Scenario& regulation, const qe::ExperimentOpt
   apply_overrides(options, cobra);
   cobra.control_rate_hz = regulation.control_rate_hz;
   cobra.log_rate_hz = regulation.log_rate_hz;
-  qe::Table table({"variant", "regulation_status", "regulation_position_error_mm", "regulation_energy",
-                   "cobra_status", "cobra_position_error_mm", "cobra_peak_pitch_deg", "cobra_altitude_loss_m",
-                   "description"});
+  qe::Table table({"variant", "regulation_status", "regulation_position_error_mm", "regulation_energy", "cobra_status",
+                   "cobra_position_error_mm", "cobra_peak_pitch_deg", "cobra_altitude_loss_m", "description"});
   qe::ExperimentOutput out(table);
   for (const auto& v : variants()) {
     qe::Scenario r = regulation, c = cobra;
@@ -57,9 +57,10 @@ qe::ExperimentOutput run(const qe::Scenario& regulation, const qe::ExperimentOpt
     v.apply(c.controller);
     const qe::FlightOutcome fr = qe::fly(r, "sddre");
     const qe::FlightOutcome fc = qe::fly(c, "sddre");
-    out.table.add_row({v.name, std::string(qe::to_string(fr.status)), qe::Table::number(fr.metrics.position_error_mm, 4),
-                       qe::Table::number(fr.metrics.energy, 6), std::string(qe::to_string(fc.status)),
-                       qe::Table::number(fc.metrics.position_error_mm, 4), qe::Table::number(fc.metrics.peak_pitch_deg, 4),
+    out.table.add_row({v.name, std::string(qe::to_string(fr.status)),
+                       qe::Table::number(fr.metrics.position_error_mm, 4), qe::Table::number(fr.metrics.energy, 6),
+                       std::string(qe::to_string(fc.status)), qe::Table::number(fc.metrics.position_error_mm, 4),
+                       qe::Table::number(fc.metrics.peak_pitch_deg, 4),
                        qe::Table::number(fc.metrics.altitude_loss_m, 4), v.description});
     if (!fr.message.empty()) out.notes.push_back(v.name + " regulation stopped: " + fr.message);
     if (!fc.message.empty()) out.notes.push_back(v.name + " cobra stopped: " + fc.message);
@@ -76,8 +77,8 @@ void make_quick(qe::Scenario& s) {
 
 int main(int argc, char** argv) {
   // The scenario option names the regulation scenario; the Cobra is always cobra.json.
-  const qe::ExperimentSpec spec{"ambiguities",
-                                "Measured effect of each ambiguous reading of the paper on Table I and the Cobra (sddre)",
-                                make_quick, "regulation.json"};
+  const qe::ExperimentSpec spec{
+      "ambiguities", "Measured effect of each ambiguous reading of the paper on Table I and the Cobra (sddre)",
+      make_quick, "regulation.json"};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

@@ -1,11 +1,12 @@
 // closed_loop_matrix (issue 6): the SDDRE cascade with every registered
 // Riccati solver x every integrator on the regulation and Cobra scenarios.
+#include "experiments/study/closed_loop_matrix.hpp"
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
-#include "experiments/study/closed_loop_matrix.hpp"
 #include "solvers/ode/integrator.hpp"
 
 namespace qe = qsddre::experiments;
@@ -21,9 +22,12 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_flag("--quick", quick, "0.5 s flights (every solver and integrator still flies), for CI");
   app.add_option("--gain-samples", options.gain_samples, "states sampled along each trajectory for the gain check")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
-  app.footer("Solvers: " + solvers.joined_names() + "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
-  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "closed_loop_matrix", out_dir, std::cout, std::cerr))
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.footer("Solvers: " + solvers.joined_names() +
+             "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
+  if (const auto exit_code =
+          qe::parse_experiment_command_line(app, argc, argv, "closed_loop_matrix", out_dir, std::cout, std::cerr))
     return *exit_code;
   try {
     std::vector<qe::MatrixRow> rows;

@@ -25,27 +25,57 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   qe::ExperimentOutput out(table);
   const std::string primary = scenario.controllers.front();
   std::vector<qe::Plot> plots;
-  plots.push_back({"position.png", "position, " + primary + " (paper Fig. 10)", "t (s)", "position (m)", "", false, false,
+  plots.push_back({"position.png",
+                   "position, " + primary + " (paper Fig. 10)",
+                   "t (s)",
+                   "position (m)",
+                   "",
+                   false,
+                   false,
                    {line(primary, "\"t_s\":\"x_m\"", "x"), line(primary, "\"t_s\":\"y_m\"", "y"),
                     line(primary, "\"t_s\":\"z_m\"", "z")}});
-  plots.push_back({"euler_angles.png", "Euler angles, " + primary + " (paper Fig. 11)", "t (s)", "angle (deg)", "",
-                   false, false,
-                   {line(primary, "\"t_s\":\"roll_deg\"", "roll"), line(primary, "\"t_s\":\"pitch_deg\"", "pitch (asin, Eq. 5 inverse)"),
+  plots.push_back({"euler_angles.png",
+                   "Euler angles, " + primary + " (paper Fig. 11)",
+                   "t (s)",
+                   "angle (deg)",
+                   "",
+                   false,
+                   false,
+                   {line(primary, "\"t_s\":\"roll_deg\"", "roll"),
+                    line(primary, "\"t_s\":\"pitch_deg\"", "pitch (asin, Eq. 5 inverse)"),
                     line(primary, "\"t_s\":\"yaw_deg\"", "yaw"),
                     line(primary, "\"t_s\":\"pitch_heading_deg\"", "pitch in heading plane (atan2)")}});
-  plots.push_back({"quaternion.png", "quaternion, " + primary + " (paper Fig. 13)", "t (s)", "component", "", false,
+  plots.push_back({"quaternion.png",
+                   "quaternion, " + primary + " (paper Fig. 13)",
+                   "t (s)",
+                   "component",
+                   "",
+                   false,
                    false,
                    {line(primary, "\"t_s\":\"qw\"", "q0"), line(primary, "\"t_s\":\"qx\"", "q1"),
                     line(primary, "\"t_s\":\"qy\"", "q2"), line(primary, "\"t_s\":\"qz\"", "q3")}});
-  qe::Plot trajectory{"trajectory_3d.png", "Cobra trajectory with body z axis markers (paper Fig. 12)", "x (m)", "y (m)",
-                      "z (m)", true, false, {}};
+  qe::Plot trajectory{"trajectory_3d.png",
+                      "Cobra trajectory with body z axis markers (paper Fig. 12)",
+                      "x (m)",
+                      "y (m)",
+                      "z (m)",
+                      true,
+                      false,
+                      {}};
   qe::Plot altitude{"altitude.png", "altitude of every controller", "t (s)", "z (m)", "", false, false, {}};
-  qe::Plot pitch{"pitch_all.png", "pitch in the heading plane, every controller", "t (s)", "pitch (deg)", "", false,
-                 false, {}};
+  qe::Plot pitch{
+      "pitch_all.png", "pitch in the heading plane, every controller", "t (s)", "pitch (deg)", "", false, false, {}};
   qe::Plot thrust{"thrust.png", "thrust (paper Fig. 14)", "t (s)", "T_B (N)", "", false, false, {}};
-  plots.push_back({"torques.png", "torques, " + primary + " (paper Fig. 15)", "t (s)", "torque (N m)", "", false, false,
-                   {line(primary, "\"t_s\":\"torque_x_nm\"", "tau_x"), line(primary, "\"t_s\":\"torque_y_nm\"", "tau_y"),
-                    line(primary, "\"t_s\":\"torque_z_nm\"", "tau_z")}});
+  plots.push_back(
+      {"torques.png",
+       "torques, " + primary + " (paper Fig. 15)",
+       "t (s)",
+       "torque (N m)",
+       "",
+       false,
+       false,
+       {line(primary, "\"t_s\":\"torque_x_nm\"", "tau_x"), line(primary, "\"t_s\":\"torque_y_nm\"", "tau_y"),
+        line(primary, "\"t_s\":\"torque_z_nm\"", "tau_z")}});
   for (const auto& name : scenario.controllers) {
     const qe::FlightOutcome f = qe::fly(scenario, name);
     const auto& m = f.metrics;
@@ -66,16 +96,18 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
     thrust.lines.push_back(line(name, "\"t_s\":\"thrust_n\"", name));
   }
   // Attitude markers: the body z (thrust) axis, 0.4 m long, every 0.1 s of the primary flight.
-  trajectory.lines.push_back({"cobra_" + primary + ".csv",
-                              "\"x_m\":\"y_m\":\"z_m\":(0.4*column(\"body_z_x\")):(0.4*column(\"body_z_y\")):(0.4*column(\"body_z_z\"))",
-                              "vectors", primary + " body z axis", "10"});
+  trajectory.lines.push_back(
+      {"cobra_" + primary + ".csv",
+       "\"x_m\":\"y_m\":\"z_m\":(0.4*column(\"body_z_x\")):(0.4*column(\"body_z_y\")):(0.4*column(\"body_z_z\"))",
+       "vectors", primary + " body z axis", "10"});
   plots.push_back(std::move(trajectory));
   plots.push_back(std::move(altitude));
   plots.push_back(std::move(pitch));
   plots.push_back(std::move(thrust));
   out.plots = std::move(plots);
-  out.notes.push_back("peak_pitch_deg: largest |atan2(-x_b . e3, x_b . h)| (body x axis in the heading plane; can exceed "
-                      "90 deg); altitude_loss_m: largest drop of z below its running maximum.");
+  out.notes.push_back(
+      "peak_pitch_deg: largest |atan2(-x_b . e3, x_b . h)| (body x axis in the heading plane; can exceed "
+      "90 deg); altitude_loss_m: largest drop of z below its running maximum.");
   return out;
 }
 
@@ -87,7 +119,7 @@ void make_quick(qe::Scenario& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const qe::ExperimentSpec spec{"cobra", "Paper Section 7.2: Pugachev's Cobra, SDDRE on quaternions vs PD/SMC on Euler angles",
-                                make_quick, ""};
+  const qe::ExperimentSpec spec{
+      "cobra", "Paper Section 7.2: Pugachev's Cobra, SDDRE on quaternions vs PD/SMC on Euler angles", make_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

@@ -2,13 +2,14 @@
 // several tolerances on the plant (open loop, spinning hover, closed loop) and
 // on the backward-integration Riccati solvers. Writes plant.csv, riccati.csv,
 // the work-precision figures, and prints the plant table.
+#include "experiments/study/integrator_study.hpp"
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/scenario.hpp"
-#include "experiments/study/integrator_study.hpp"
 #include "experiments/study/open_loop_manoeuvre.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
 #include "models/control/controller_registry.hpp"
@@ -27,8 +28,8 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
   auto make_plant = [plant] { return std::make_unique<qq::QuaternionPlant>(plant); };
   const Eigen::VectorXd rest = qq::QuaternionPlant(plant).rest_state(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 
-  qe::FlightCase tumble{"open_loop_tumble", make_plant, [plant] { return std::make_unique<qe::OpenLoopManoeuvre>(plant); },
-                        {}, rest, {}};
+  qe::FlightCase tumble{
+      "open_loop_tumble", make_plant, [plant] { return std::make_unique<qe::OpenLoopManoeuvre>(plant); }, {}, rest, {}};
   tumble.options.final_time_s = quick ? 1.0 : 4.0;
   // 10 Hz zero-order hold of the open-loop schedule: RK4 steps of 100 ms down
   // to 12.5 ms, where its truncation error (~1e-6 .. 1e-10) stands above the
@@ -37,9 +38,12 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
   tumble.options.control_rate_hz = 10.0;
   cases.push_back(tumble);
 
-  qe::FlightCase spin{"spinning_hover", make_plant,
+  qe::FlightCase spin{"spinning_hover",
+                      make_plant,
                       [plant] { return std::make_unique<qc::HoverController>(plant, qc::PlantKind::Quaternion); },
-                      {}, rest, {}};
+                      {},
+                      rest,
+                      {}};
   spin.initial_state.segment<3>(qq::quaternion_state::kBodyRate) << 3.0, -2.0, 5.0;
   spin.options.final_time_s = quick ? 10.0 : 100.0;
   spin.options.log_rate_hz = 10.0;
@@ -51,9 +55,13 @@ std::vector<qe::FlightCase> flight_cases(bool quick) {
   if (qc::controller_registry().contains("sddre")) {
     const qe::Scenario scenario = qe::load_scenario(qe::builtin_scenario_directory() / "regulation.json");
     qc::ControllerOptions controller_options = scenario.controller;
-    qe::FlightCase regulation{"closed_loop_regulation_sddre", make_plant,
-                              [controller_options] { return qc::controller_registry().create("sddre", controller_options); },
-                              {}, rest, scenario.target};
+    qe::FlightCase regulation{
+        "closed_loop_regulation_sddre",
+        make_plant,
+        [controller_options] { return qc::controller_registry().create("sddre", controller_options); },
+        {},
+        rest,
+        scenario.target};
     regulation.options.final_time_s = quick ? 2.0 : scenario.final_time_s;
     regulation.options.control_rate_hz = scenario.control_rate_hz;
     cases.push_back(regulation);
@@ -73,8 +81,8 @@ qe::Plot work_precision_plot(const std::string& png, const std::string& title, c
                              const std::string& x_column, const std::string& y_column) {
   qe::Plot plot{png, title, x_column, y_column, "", false, false, {}};
   for (const auto& [title_part, filter] : series_filters)
-    plot.lines.push_back({csv, "(" + filter + " ? column(\"" + x_column + "\") : NaN):\"" + y_column + "\"",
-                          "points", title_part, ""});
+    plot.lines.push_back(
+        {csv, "(" + filter + " ? column(\"" + x_column + "\") : NaN):\"" + y_column + "\"", "points", title_part, ""});
   plot.log_x = plot.log_y = true;
   return plot;
 }
@@ -88,7 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_flag("--quick", quick, "fewer settings and shorter flights, used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
-  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "integrator_study", out_dir, std::cout, std::cerr))
+  if (const auto exit_code =
+          qe::parse_experiment_command_line(app, argc, argv, "integrator_study", out_dir, std::cout, std::cerr))
     return *exit_code;
   try {
     std::vector<std::string> notes;
@@ -101,8 +110,8 @@ int main(int argc, char** argv) {
 
     auto problems = qe::cobra_peak_pitch_problems();
     problems.push_back(qe::stiff_problem());
-    const auto riccati_rows =
-        qe::run_riccati_integration_study(problems, quick ? std::vector<double>{1.0} : std::vector<double>{1.0, 10.0}, quick);
+    const auto riccati_rows = qe::run_riccati_integration_study(
+        problems, quick ? std::vector<double>{1.0} : std::vector<double>{1.0, 10.0}, quick);
 
     qe::ExperimentOutput output(qe::plant_study_table(plant_rows));
     const qe::Table riccati_table = qe::riccati_integration_table(riccati_rows);
@@ -112,15 +121,20 @@ int main(int argc, char** argv) {
     for (const auto& c : cases)
       output.plots.push_back(work_precision_plot(
           "work_precision_" + c.name + ".png", "Work-precision, " + c.name + " (no renormalisation)", "plant.csv",
-          {{"rk4", "strcol(\"flight\") eq \"" + c.name + "\" && strcol(\"integrator\") eq \"rk4\" && strcol(\"renormalisation\") eq \"none\""},
-           {"cvode-bdf", "strcol(\"flight\") eq \"" + c.name + "\" && strstrt(strcol(\"setting\"), \"bdf\") > 0 && strcol(\"renormalisation\") eq \"none\""},
-           {"cvode-adams", "strcol(\"flight\") eq \"" + c.name + "\" && strstrt(strcol(\"setting\"), \"adams\") > 0 && strcol(\"renormalisation\") eq \"none\""}},
+          {{"rk4", "strcol(\"flight\") eq \"" + c.name +
+                       "\" && strcol(\"integrator\") eq \"rk4\" && strcol(\"renormalisation\") eq \"none\""},
+           {"cvode-bdf",
+            "strcol(\"flight\") eq \"" + c.name +
+                "\" && strstrt(strcol(\"setting\"), \"bdf\") > 0 && strcol(\"renormalisation\") eq \"none\""},
+           {"cvode-adams",
+            "strcol(\"flight\") eq \"" + c.name +
+                "\" && strstrt(strcol(\"setting\"), \"adams\") > 0 && strcol(\"renormalisation\") eq \"none\""}},
           "rhs_evaluations_per_s", "final_state_error"));
-    output.plots.push_back(work_precision_plot(
-        "work_precision_riccati.png", "Work-precision, backward-integration Riccati solvers", "riccati.csv",
-        {{"backward-rk4", "strcol(\"solver\") eq \"backward-rk4\""},
-         {"backward-cvode", "strcol(\"solver\") eq \"backward-cvode\""}},
-        "rhs_evaluations", "relative_error"));
+    output.plots.push_back(work_precision_plot("work_precision_riccati.png",
+                                               "Work-precision, backward-integration Riccati solvers", "riccati.csv",
+                                               {{"backward-rk4", "strcol(\"solver\") eq \"backward-rk4\""},
+                                                {"backward-cvode", "strcol(\"solver\") eq \"backward-cvode\""}},
+                                               "rhs_evaluations", "relative_error"));
     output.notes = notes;
     std::string notes_md = "# Reference checks per flight\n";
     for (const auto& n : notes) notes_md += "\n- " + n + "\n";

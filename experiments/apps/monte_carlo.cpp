@@ -105,7 +105,8 @@ void finish(const qe::Campaign& campaign, std::vector<qe::RunRecord> records, co
 
 int replay(const qe::Campaign& campaign, const Options& o) {
   if (o.replay >= campaign.runs)
-    throw BadInput("--replay: case " + std::to_string(o.replay) + " is outside [0, " + std::to_string(campaign.runs) + ")");
+    throw BadInput("--replay: case " + std::to_string(o.replay) + " is outside [0, " + std::to_string(campaign.runs) +
+                   ")");
   const fs::path dir = o.out_dir / ("replay_" + std::to_string(o.replay));
   std::string lines = qe::run_csv_header() + "\n";
   std::vector<std::pair<std::string, std::string>> series;
@@ -191,7 +192,8 @@ int merge(const Options& o, const std::vector<std::string>& command_line) {
       throw BadInput("merge: " + part.string() + ": no campaign.json in " + dir.string() +
                      " (not the --out directory of a monte_carlo run?)");
     const std::string text = read_text(dir / "campaign.json");
-    if (resolved.empty()) resolved = text, first = dir;
+    if (resolved.empty())
+      resolved = text, first = dir;
     else if (text != resolved)
       throw BadInput("merge: " + (dir / "campaign.json").string() + " is another campaign than " +
                      (first / "campaign.json").string());
@@ -230,9 +232,10 @@ int merge(const Options& o, const std::vector<std::string>& command_line) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app("Monte Carlo campaigns: success rate, final error, energy, peak tilt and solver failures per "
-               "controller over sampled initial states, model mismatch, gusts and sensor noise",
-               "monte_carlo");
+  CLI::App app(
+      "Monte Carlo campaigns: success rate, final error, energy, peak tilt and solver failures per "
+      "controller over sampled initial states, model mismatch, gusts and sensor noise",
+      "monte_carlo");
   app.add_option("--campaign", o.campaign_file, "campaign JSON file")->capture_default_str();
   app.add_option("--out", o.out_dir, "output directory")->capture_default_str();
   app.add_option("--runs", o.overrides.runs, "number of cases (default: the campaign's)")
@@ -249,22 +252,26 @@ int main(int argc, char** argv) {
   app.add_option("--progress-interval", o.progress_interval_s, "seconds between progress lines (not a terminal)")
       ->capture_default_str();
   CLI::App* merge_command = app.add_subcommand("merge", "combine shard outputs into the campaign's result");
-  merge_command->add_option("parts", o.parts, "shard output directories (or their runs.csv)")->required()->check(CLI::ExistingPath);
+  merge_command->add_option("parts", o.parts, "shard output directories (or their runs.csv)")
+      ->required()
+      ->check(CLI::ExistingPath);
   merge_command->add_option("--out", o.out_dir, "output directory")->capture_default_str();
   merge_command->add_flag("--no-plots", o.no_plots, "do not run gnuplot");
   merge_command->add_flag("--partial", o.partial, "merge even when runs are missing (a warning, not an error)");
-  app.footer("A campaign names its controllers and SDDRE solvers in its keys \"controllers\" and \"sddre_solvers\""
-             " (experiments/campaigns/README.md).\n" +
-             qe::registered_plugins_help());
-  if (auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "monte_carlo", o.out_dir, std::cout, std::cerr))
+  app.footer(
+      "A campaign names its controllers and SDDRE solvers in its keys \"controllers\" and \"sddre_solvers\""
+      " (experiments/campaigns/README.md).\n" +
+      qe::registered_plugins_help());
+  if (auto exit_code =
+          qe::parse_experiment_command_line(app, argc, argv, "monte_carlo", o.out_dir, std::cout, std::cerr))
     return *exit_code;
   const std::vector<std::string> command_line(argv, argv + argc);
   qe::Campaign campaign;
   try {
     constexpr double kUnbounded = std::numeric_limits<double>::infinity();
-    for (const std::string& problem : {app.count("--tf") ? qe::check_number("--tf", o.overrides.tf_s, 1e-9, kUnbounded)
-                                                         : std::string(),
-                                       qe::check_number("--progress-interval", o.progress_interval_s, 1e-3, kUnbounded)})
+    for (const std::string& problem :
+         {app.count("--tf") ? qe::check_number("--tf", o.overrides.tf_s, 1e-9, kUnbounded) : std::string(),
+          qe::check_number("--progress-interval", o.progress_interval_s, 1e-3, kUnbounded)})
       if (!problem.empty()) throw BadInput(problem);
     if (merge_command->parsed()) return merge(o, command_line);
     if (app.count("--replay") && o.replay < 0)

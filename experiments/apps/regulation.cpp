@@ -36,8 +36,14 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   std::vector<qe::Plot> plots(7);
   const char* axes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i)
-    plots[i] = {std::string("position_") + axes[i] + ".png", std::string(axes[i]) + "-axis regulation (paper Figs. 2-4)",
-                "t (s)", std::string(axes[i]) + " (m)", "", false, false, {}};
+    plots[i] = {std::string("position_") + axes[i] + ".png",
+                std::string(axes[i]) + "-axis regulation (paper Figs. 2-4)",
+                "t (s)",
+                std::string(axes[i]) + " (m)",
+                "",
+                false,
+                false,
+                {}};
   plots[3] = {"roll.png", "roll angle (paper Fig. 5)", "t (s)", "roll (deg)", "", false, false, {}};
   plots[4] = {"pitch.png", "pitch angle (paper Fig. 6)", "t (s)", "pitch (deg)", "", false, false, {}};
   plots[5] = {"input_norm.png", "input norm ||[T_B, tau_B]|| (paper Fig. 7)", "t (s)", "norm", "", false, false, {}};
@@ -60,8 +66,9 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
     plots[6].lines.push_back(line(name, "\"x_m\":\"y_m\":\"z_m\""));
   }
   out.plots = std::move(plots);
-  out.notes.push_back("position error: ||p(tf) - p_target||; energy: trapezoid integral of ||[T_B, tau_B]|| over [0, tf] "
-                      "(experiments/core/metrics.hpp); settle band 2 % of the start-target distance.");
+  out.notes.push_back(
+      "position error: ||p(tf) - p_target||; energy: trapezoid integral of ||[T_B, tau_B]|| over [0, tf] "
+      "(experiments/core/metrics.hpp); settle band 2 % of the start-target distance.");
   return out;
 }
 
@@ -73,7 +80,7 @@ void make_quick(qe::Scenario& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const qe::ExperimentSpec spec{"regulation", "Paper Section 7.1 / Table I: PD, SMC, SDDRE, SDRE regulation to (-2, 3, 1.5) m",
-                                make_quick, ""};
+  const qe::ExperimentSpec spec{
+      "regulation", "Paper Section 7.1 / Table I: PD, SMC, SDDRE, SDRE regulation to (-2, 3, 1.5) m", make_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

@@ -3,13 +3,14 @@
 // double reference. Prints the per-solver, per-problem summary; writes the
 // full table (table.csv), the summary (summary.csv, summary.md), one error
 // curve file per problem and the figures.
+#include "experiments/study/riccati_accuracy.hpp"
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
-#include "experiments/study/riccati_accuracy.hpp"
 
 namespace qe = qsddre::experiments;
 
@@ -57,7 +58,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "smaller grid (1 horizon per decade, fewer problems), used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer("Registered finite-horizon Riccati solvers:\n  " + registry.joined_names("\n  "));
-  if (const auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "riccati_accuracy", out_dir, std::cout, std::cerr))
+  if (const auto exit_code =
+          qe::parse_experiment_command_line(app, argc, argv, "riccati_accuracy", out_dir, std::cout, std::cerr))
     return *exit_code;
   if (solvers.empty()) solvers = registry.names();
 
@@ -78,8 +80,14 @@ int main(int argc, char** argv) {
     for (const auto& p : problems) {
       const std::string csv = "errors_" + p.name + ".csv";
       output.files.emplace_back(csv, error_curves_csv(rows, p.name, solvers, horizons));
-      qe::Plot plot{"errors_" + p.name + ".png", "Relative error of K against the reference: " + p.name, "horizon (s)",
-                    "relative error", "", false, false, {}};
+      qe::Plot plot{"errors_" + p.name + ".png",
+                    "Relative error of K against the reference: " + p.name,
+                    "horizon (s)",
+                    "relative error",
+                    "",
+                    false,
+                    false,
+                    {}};
       for (size_t i = 0; i < solvers.size(); ++i)
         plot.lines.push_back({csv, "1:" + std::to_string(i + 2), "linespoints", solvers[i], ""});
       plot.log_x = plot.log_y = true;

@@ -20,7 +20,6 @@
 // Every flag and file is checked before any solve (issue 7): a bad one names
 // the flag or the file (and its line or shape) and exits 2, writing nothing.
 #include <CLI/CLI.hpp>
-
 #include <Eigen/Cholesky>
 #include <cstdio>
 #include <iostream>
@@ -135,10 +134,12 @@ int fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   auto& registry = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  CLI::App app{"Solves the differential Riccati equation -dK/dt = Q + K A + A^T K - K B R^-1 B^T K, K(tf) = F "
-               "(paper Eq. 15) for K(tf - horizon); with --solver steady-state, no --F and --root, the CARE "
-               "(Eq. 16). Matrices are plain text (numpy.savetxt / Octave save -ascii). "
-               "Exit 0 success, 1 numerical failure, 2 unusable input.", "riccati_solve"};
+  CLI::App app{
+      "Solves the differential Riccati equation -dK/dt = Q + K A + A^T K - K B R^-1 B^T K, K(tf) = F "
+      "(paper Eq. 15) for K(tf - horizon); with --solver steady-state, no --F and --root, the CARE "
+      "(Eq. 16). Matrices are plain text (numpy.savetxt / Octave save -ascii). "
+      "Exit 0 success, 1 numerical failure, 2 unusable input.",
+      "riccati_solve"};
   MatrixPaths paths;
   std::string solver_name, out_path, root;
   std::optional<double> horizon_s;
@@ -186,7 +187,8 @@ int main(int argc, char** argv) {
 
   Eigen::MatrixXd K;
   if (!root.empty()) {
-    const int code = solve_care(problem, root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing, K);
+    const int code =
+        solve_care(problem, root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing, K);
     if (code != kSuccess) return code;
   } else {
     const auto result = solver->solve(problem, horizon_s.value_or(0.0));

@@ -20,7 +20,8 @@ namespace {
 using nlohmann::json;
 
 std::string read_text(const std::filesystem::path& path, std::string_view what) {
-  if (std::filesystem::is_directory(path)) throw ScenarioError(std::string(what) + " " + path.string() + ": is a directory");
+  if (std::filesystem::is_directory(path))
+    throw ScenarioError(std::string(what) + " " + path.string() + ": is a directory");
   std::ifstream in(path);
   if (!in) throw ScenarioError(std::string(what) + " " + path.string() + ": cannot be read");
   std::stringstream text;
@@ -43,8 +44,11 @@ json resolved_scenario(const JsonNode& top, std::string_view source, const std::
 
 UniformRange range(const JsonNode& n, std::string_view key, double min_lo) {
   const Eigen::Vector2d v = n.vector<2>(key);
-  if (v(0) < min_lo) n.fail(n.child(key) + "/0", "must be >= " + JsonNode::format(min_lo) + ", got " + JsonNode::format(v(0)));
-  if (v(1) < v(0)) n.fail(n.child(key) + "/1", "must be >= the lower bound " + JsonNode::format(v(0)) + ", got " + JsonNode::format(v(1)));
+  if (v(0) < min_lo)
+    n.fail(n.child(key) + "/0", "must be >= " + JsonNode::format(min_lo) + ", got " + JsonNode::format(v(0)));
+  if (v(1) < v(0))
+    n.fail(n.child(key) + "/1",
+           "must be >= the lower bound " + JsonNode::format(v(0)) + ", got " + JsonNode::format(v(1)));
   return {v(0), v(1)};
 }
 
@@ -55,8 +59,8 @@ void read_controllers(const JsonNode& top, Campaign& c) {
   const auto& solver_registry = riccati::riccati_solver_registry<6, 3>();
   for (std::size_t i = 0; i < solvers.size(); ++i)
     if (!solver_registry.contains(solvers[i]))
-      top.fail("/sddre_solvers/" + std::to_string(i), "unknown riccati solver \"" + solvers[i] +
-                                                           "\"; valid choices: " + solver_registry.joined_names());
+      top.fail("/sddre_solvers/" + std::to_string(i),
+               "unknown riccati solver \"" + solvers[i] + "\"; valid choices: " + solver_registry.joined_names());
   std::set<std::string> labels;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (!controllers.contains(names[i]))
@@ -81,8 +85,8 @@ void read_distributions(const JsonNode& top, Campaign& c) {
   d.body_rate_rad_per_s = init.non_negative_vector<3>("body_rate_rad_per_s");
   const std::string attitude = init.string("attitude");
   if (attitude != "uniform-so3" && attitude != "scenario")
-    init.fail(init.child("attitude"), "unknown attitude distribution \"" + attitude +
-                                          "\"; valid choices: scenario, uniform-so3");
+    init.fail(init.child("attitude"),
+              "unknown attitude distribution \"" + attitude + "\"; valid choices: scenario, uniform-so3");
   d.uniform_attitude = attitude == "uniform-so3";
 
   const JsonNode mismatch = top.object("model_mismatch");
@@ -113,7 +117,8 @@ void select_controllers(json& root, const std::vector<std::string>& labels) {
   json sddre_solvers = json::array();
   bool all_sddre_solvers = false;
   for (auto label = labels.begin(); label != labels.end(); ++label)
-    if (std::find(labels.begin(), label, *label) != label) throw ScenarioError("--controller " + *label + ": given twice");
+    if (std::find(labels.begin(), label, *label) != label)
+      throw ScenarioError("--controller " + *label + ": given twice");
   for (const auto& label : labels) {
     const bool sddre = label == "sddre" || label.rfind("sddre/", 0) == 0;
     if (sddre && std::find(names.begin(), names.end(), "sddre") == names.end()) names.push_back("sddre");
@@ -179,7 +184,8 @@ Campaign parse_campaign(std::string_view json_text, std::string_view source, con
     limits.allow_only({"max_thrust_to_weight", "max_torque_nm"});
     c.actuator_limits.enabled = true;
     c.actuator_limits.min_thrust_n = 0.0;
-    c.actuator_limits.max_thrust_n = limits.positive("max_thrust_to_weight") * c.scenario.controller.plant.hover_thrust_n();
+    c.actuator_limits.max_thrust_n =
+        limits.positive("max_thrust_to_weight") * c.scenario.controller.plant.hover_thrust_n();
     c.actuator_limits.max_torque_nm = limits.positive_vector<3>("max_torque_nm");
   }
   read_distributions(top, c);
@@ -191,6 +197,8 @@ Campaign load_campaign(const std::filesystem::path& path, const CampaignOverride
   return parse_campaign(read_text(path, "campaign"), path.string(), path.parent_path(), overrides);
 }
 
-std::filesystem::path builtin_campaign_directory() { return QSDDRE_CAMPAIGN_DIR; }
+std::filesystem::path builtin_campaign_directory() {
+  return QSDDRE_CAMPAIGN_DIR;
+}
 
 }  // namespace qsddre::experiments

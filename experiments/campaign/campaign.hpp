@@ -93,9 +93,9 @@ struct Campaign {
 /// Command-line changes applied before validation (they become part of
 /// resolved_json).
 struct CampaignOverrides {
-  long runs = 0;         ///< 0 = the file's
-  bool quick = false;    ///< 250 Hz control, 50 Hz log: a quarter of the work (CI)
-  double tf_s = 0.0;     ///< 0 = the scenario's
+  long runs = 0;       ///< 0 = the file's
+  bool quick = false;  ///< 250 Hz control, 50 Hz log: a quarter of the work (CI)
+  double tf_s = 0.0;   ///< 0 = the scenario's
   /// Labels to fly ("sddre/<solver>", "sddre" = every sddre_solvers entry,
   /// "sdre", "pd", "smc"), in this order; empty = the file's list. Unknown
   /// names are a ScenarioError naming --controller.

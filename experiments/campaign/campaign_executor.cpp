@@ -21,8 +21,10 @@ std::string duration_text(double seconds) {
   if (!(seconds >= 0.0) || seconds > 1e8) return "--";
   const long s = static_cast<long>(seconds + 0.5);
   char buffer[32];
-  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, s / 60 % 60);
-  else std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, s / 60 % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
   return buffer;
 }
 
@@ -126,8 +128,8 @@ std::vector<WorkItem> shard_items(const Campaign& c, const Shard& shard, const s
   return items;
 }
 
-std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items,
-                                        unsigned threads, RunJournal& journal, const ProgressOptions& progress) {
+std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items, unsigned threads,
+                                        RunJournal& journal, const ProgressOptions& progress) {
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};
@@ -156,7 +158,8 @@ std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vec
   {
     ProgressReporter reporter(progress, items.size(), done);
     std::vector<std::thread> pool;
-    const unsigned count = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, items.size()))));
+    const unsigned count =
+        std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, items.size()))));
     for (unsigned t = 0; t + 1 < count; ++t) pool.emplace_back(worker);
     worker();  // the calling thread is one of the workers
     for (auto& t : pool) t.join();

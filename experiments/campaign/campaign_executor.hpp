@@ -50,7 +50,7 @@ struct ProgressOptions {
 /// Flies every item on `threads` threads (>= 1), appending each record to
 /// journal; returns the new records (completion order). A run that throws
 /// stops the others and the exception is rethrown here.
-std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items,
-                                        unsigned threads, RunJournal& journal, const ProgressOptions& progress);
+std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items, unsigned threads,
+                                        RunJournal& journal, const ProgressOptions& progress);
 
 }  // namespace qsddre::experiments

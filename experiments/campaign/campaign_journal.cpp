@@ -33,8 +33,8 @@ ReadBack read_back(const std::filesystem::path& path, bool tolerate_truncation) 
     const std::string_view content(text.data() + start, end - start);
     if (line == 1) {
       if (content != run_csv_header())
-        throw ScenarioError("runs file " + path.string() + ": line 1 is not the runs.csv header \"" +
-                            run_csv_header() + "\"");
+        throw ScenarioError("runs file " + path.string() + ": line 1 is not the runs.csv header \"" + run_csv_header() +
+                            "\"");
     } else if (auto record = parse_run(content)) {
       out.records.push_back(std::move(*record));
     } else {
@@ -76,6 +76,8 @@ std::vector<RunRecord> read_resumable_runs(const std::filesystem::path& path) {
   return read_back(path, true).records;
 }
 
-std::vector<RunRecord> read_runs_file(const std::filesystem::path& path) { return read_back(path, false).records; }
+std::vector<RunRecord> read_runs_file(const std::filesystem::path& path) {
+  return read_back(path, false).records;
+}
 
 }  // namespace qsddre::experiments

@@ -19,7 +19,9 @@ Eigen::Vector3d symmetric_uniform(Rng& rng, const Eigen::Vector3d& half_width) {
   return v;
 }
 
-double uniform(Rng& rng, const UniformRange& r) { return rng.uniform(r.lo, r.hi); }
+double uniform(Rng& rng, const UniformRange& r) {
+  return rng.uniform(r.lo, r.hi);
+}
 
 /// Angle between the body z axis and world z: acos(R33), R33 = 1 - 2 (x^2 + y^2).
 double tilt_deg(const quadrotor::Quaternion& q) {
@@ -140,7 +142,9 @@ RunRecord fly_case(const Campaign& c, long index, std::size_t controller, Flight
   conditions.actuator_limits = c.actuator_limits;
   conditions.envelope = c.envelope;
   if (k.gust.peak_force_n > 0.0)
-    conditions.wrap_plant = [&k](std::unique_ptr<quadrotor::QuadrotorPlant> p) { return with_gust(std::move(p), k.gust); };
+    conditions.wrap_plant = [&k](std::unique_ptr<quadrotor::QuadrotorPlant> p) {
+      return with_gust(std::move(p), k.gust);
+    };
   const CampaignDistributions& d = c.distributions;
   const MeasurementNoise noise{d.noise_position_m, d.noise_velocity_m_per_s, d.noise_attitude_rad,
                                d.noise_body_rate_rad_per_s};

@@ -46,7 +46,8 @@ std::string histogram_csv(const Histogram& h, const std::vector<std::string>& la
     if (it == values.end()) continue;
     for (const double v : it->second) {
       if (!std::isfinite(v)) continue;
-      const int bin = std::clamp(static_cast<int>(std::floor((v - h.lo) / width)), 0, h.bins - 1);  // ends collect the tails
+      const int bin =
+          std::clamp(static_cast<int>(std::floor((v - h.lo) / width)), 0, h.bins - 1);  // ends collect the tails
       ++counts[c][static_cast<std::size_t>(bin)];
     }
   }
@@ -86,18 +87,18 @@ std::string runs_csv(const std::vector<RunRecord>& sorted) {
 }
 
 ExperimentOutput campaign_output(const Campaign& campaign, const std::vector<RunRecord>& sorted) {
-  const std::vector<std::string> statuses{"completed",     "ground-crash",  "non-finite-state",
+  const std::vector<std::string> statuses{"completed",         "ground-crash",  "non-finite-state",
                                           "euler-singularity", "envelope-exit", "solver-failure-limit"};
-  std::vector<std::string> columns{"controller", "runs", "successes", "success_rate", "success_rate_ci95_low",
-                                   "success_rate_ci95_high"};
+  std::vector<std::string> columns{
+      "controller", "runs", "successes", "success_rate", "success_rate_ci95_low", "success_rate_ci95_high"};
   for (const auto& s : statuses) {
     std::string c = s;
     std::replace(c.begin(), c.end(), '-', '_');
     columns.push_back(c);
   }
-  for (const char* c : {"other_stops", "final_error_median_m", "final_error_p90_m", "final_error_max_m",
-                        "energy_median", "peak_tilt_median_deg", "peak_tilt_max_deg", "solver_failures",
-                        "runs_with_solver_failures"})
+  for (const char* c :
+       {"other_stops", "final_error_median_m", "final_error_p90_m", "final_error_max_m", "energy_median",
+        "peak_tilt_median_deg", "peak_tilt_max_deg", "solver_failures", "runs_with_solver_failures"})
     columns.emplace_back(c);
   ExperimentOutput out{Table(columns)};
 
@@ -114,8 +115,10 @@ ExperimentOutput campaign_output(const Campaign& campaign, const std::vector<Run
       successes += r.success;
       failures += r.solver_failures;
       runs_with_failures += r.solver_failures > 0;
-      if (std::find(statuses.begin(), statuses.end(), r.status) != statuses.end()) ++by_status[r.status];
-      else ++other;
+      if (std::find(statuses.begin(), statuses.end(), r.status) != statuses.end())
+        ++by_status[r.status];
+      else
+        ++other;
       tilt.push_back(r.peak_tilt_deg);
       if (r.status == "completed") {
         errors.push_back(r.final_error_m);
@@ -129,9 +132,13 @@ ExperimentOutput campaign_output(const Campaign& campaign, const std::vector<Run
     std::sort(energy.begin(), energy.end());
     std::sort(tilt.begin(), tilt.end());
     const auto [ci_low, ci_high] = wilson(successes, runs);
-    std::vector<std::string> row{label, std::to_string(runs), std::to_string(successes),
-                                 Table::number(runs ? static_cast<double>(successes) / static_cast<double>(runs) : kNaN, 4),
-                                 Table::number(ci_low, 4), Table::number(ci_high, 4)};
+    std::vector<std::string> row{
+        label,
+        std::to_string(runs),
+        std::to_string(successes),
+        Table::number(runs ? static_cast<double>(successes) / static_cast<double>(runs) : kNaN, 4),
+        Table::number(ci_low, 4),
+        Table::number(ci_high, 4)};
     for (const auto& s : statuses) row.push_back(std::to_string(by_status[s]));
     row.push_back(std::to_string(other));
     for (const double v : {percentile(errors, 0.5), percentile(errors, 0.9), errors.empty() ? kNaN : errors.back(),
@@ -155,8 +162,14 @@ ExperimentOutput campaign_output(const Campaign& campaign, const std::vector<Run
   out.files.emplace_back("campaign.json", campaign.resolved_json);
   for (const auto& [h, values] : histograms) {
     out.files.emplace_back(h.file, histogram_csv(h, labels, *values));
-    Plot plot{h.file.substr(0, h.file.size() - 4) + ".png", campaign.name + ": " + h.x_label, h.x_label, "runs",
-              "", false, false, {}};
+    Plot plot{h.file.substr(0, h.file.size() - 4) + ".png",
+              campaign.name + ": " + h.x_label,
+              h.x_label,
+              "runs",
+              "",
+              false,
+              false,
+              {}};
     for (std::size_t c = 0; c < labels.size(); ++c)
       plot.lines.push_back({h.file, "1:" + std::to_string(c + 2), "histeps lw 2", labels[c], ""});
     out.plots.push_back(std::move(plot));

@@ -24,7 +24,7 @@ class GustPlant final : public QuadrotorPlant {
         inner_(std::move(inner)),
         gust_(gust),
         velocity_index_(inner_->kind() == control::PlantKind::Quaternion ? quadrotor::quaternion_state::kVelocity
-                                                                          : quadrotor::euler_state::kVelocity) {}
+                                                                         : quadrotor::euler_state::kVelocity) {}
 
   [[nodiscard]] control::PlantKind kind() const override { return inner_->kind(); }
   [[nodiscard]] std::string_view name() const override { return inner_->name(); }
@@ -105,8 +105,8 @@ class NoisyStateController final : public control::Controller {
     add_noise(rotation, noise_.attitude_rad);
     if (quaternion_) {
       const quadrotor::Quaternion small(1.0, 0.5 * rotation.x(), 0.5 * rotation.y(), 0.5 * rotation.z());
-      seen_.segment<4>(qs::kQuaternion) = quadrotor::normalized_quaternion(
-          quadrotor::quaternion_product(seen_.segment<4>(qs::kQuaternion), small));
+      seen_.segment<4>(qs::kQuaternion) =
+          quadrotor::normalized_quaternion(quadrotor::quaternion_product(seen_.segment<4>(qs::kQuaternion), small));
     } else {
       seen_.segment<3>(es::kEuler) += rotation;
     }

@@ -50,8 +50,7 @@ struct MeasurementNoise {
 };
 
 /// The wrapped controller fed a noisy copy of the state; everything else delegated.
-[[nodiscard]] std::unique_ptr<control::Controller> with_measurement_noise(std::unique_ptr<control::Controller> controller,
-                                                                          const MeasurementNoise& noise,
-                                                                          std::uint64_t seed);
+[[nodiscard]] std::unique_ptr<control::Controller> with_measurement_noise(
+    std::unique_ptr<control::Controller> controller, const MeasurementNoise& noise, std::uint64_t seed);
 
 }  // namespace qsddre::experiments

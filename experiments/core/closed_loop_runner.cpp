@@ -8,22 +8,32 @@ namespace qsddre::experiments {
 
 std::string_view to_string(RunStatus status) {
   switch (status) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::NonFiniteState: return "non-finite-state";
-    case RunStatus::NonFiniteCommand: return "non-finite-command";
-    case RunStatus::IntegratorFailure: return "integrator-failure";
-    case RunStatus::EulerSingularity: return "euler-singularity";
-    case RunStatus::GroundCrash: return "ground-crash";
-    case RunStatus::EnvelopeExit: return "envelope-exit";
-    case RunStatus::SolverFailureLimit: return "solver-failure-limit";
+    case RunStatus::Completed:
+      return "completed";
+    case RunStatus::NonFiniteState:
+      return "non-finite-state";
+    case RunStatus::NonFiniteCommand:
+      return "non-finite-command";
+    case RunStatus::IntegratorFailure:
+      return "integrator-failure";
+    case RunStatus::EulerSingularity:
+      return "euler-singularity";
+    case RunStatus::GroundCrash:
+      return "ground-crash";
+    case RunStatus::EnvelopeExit:
+      return "envelope-exit";
+    case RunStatus::SolverFailureLimit:
+      return "solver-failure-limit";
   }
   return "unknown";
 }
 
 std::string_view to_string(QuaternionRenormalisation policy) {
   switch (policy) {
-    case QuaternionRenormalisation::None: return "none";
-    case QuaternionRenormalisation::EveryControlStep: return "every-control-step";
+    case QuaternionRenormalisation::None:
+      return "none";
+    case QuaternionRenormalisation::EveryControlStep:
+      return "every-control-step";
   }
   return "unknown";
 }
@@ -52,8 +62,8 @@ std::string exceeds(const char* quantity, double value, const char* unit, double
 
 // Step 1 of the loop: finite, representable, inside the envelope. Builds a
 // message (and allocates) only when it reports.
-Verdict check_state(const quadrotor::QuadrotorPlant& plant, const FlightEnvelope& envelope,
-                    const Eigen::VectorXd& x, double t_s) {
+Verdict check_state(const quadrotor::QuadrotorPlant& plant, const FlightEnvelope& envelope, const Eigen::VectorXd& x,
+                    double t_s) {
   if (!x.allFinite()) return stop(RunStatus::NonFiniteState, "state has a non-finite entry", t_s);
   if (auto error = plant.representation_error(x)) return stop(RunStatus::EulerSingularity, *error, t_s);
   const Eigen::Vector3d position = plant.position_m(x);
@@ -97,9 +107,9 @@ ClosedLoopRunner::ClosedLoopRunner(quadrotor::QuadrotorPlant& plant, control::Co
 }
 
 RunResult ClosedLoopRunner::run(const Eigen::VectorXd& initial_state, const control::Reference& reference) {
-  require(initial_state.size() == plant_.dimension(),
-          "initial state has " + std::to_string(initial_state.size()) + " entries, plant '" +
-              std::string(plant_.name()) + "' has " + std::to_string(plant_.dimension()));
+  require(initial_state.size() == plant_.dimension(), "initial state has " + std::to_string(initial_state.size()) +
+                                                          " entries, plant '" + std::string(plant_.name()) + "' has " +
+                                                          std::to_string(plant_.dimension()));
   const double dt_s = 1.0 / options_.control_rate_hz;
   const long steps = std::lround(options_.final_time_s * options_.control_rate_hz);
   const long log_every = std::max(1L, std::lround(options_.control_rate_hz / options_.log_rate_hz));
@@ -135,8 +145,8 @@ RunResult ClosedLoopRunner::run(const Eigen::VectorXd& initial_state, const cont
     }
     if (const std::string_view limit = controller_.solver_failure_limit_message(); !limit.empty()) {
       result.status = RunStatus::SolverFailureLimit;
-      result.message = "controller '" + std::string(controller_.name()) + "': " + std::string(limit) + " (at t = " +
-                       std::to_string(t_s) + " s)";
+      result.message = "controller '" + std::string(controller_.name()) + "': " + std::string(limit) +
+                       " (at t = " + std::to_string(t_s) + " s)";
       break;
     }
     const quadrotor::SaturationFlags flags = plant_.saturate(command);
@@ -170,8 +180,9 @@ RunResult ClosedLoopRunner::run(const Eigen::VectorXd& initial_state, const cont
       // The integrator probed a state the Euler angles cannot represent: its
       // result is not trustworthy; report from the last good state.
       result.status = RunStatus::EulerSingularity;
-      result.message = "Euler-angle singularity: rhs evaluated at |cos(pitch)| < threshold between t = " +
-                       std::to_string(t_s) + " s and " + std::to_string(t_next_s) + " s";
+      result.message =
+          "Euler-angle singularity: rhs evaluated at |cos(pitch)| < threshold between t = " + std::to_string(t_s) +
+          " s and " + std::to_string(t_next_s) + " s";
       x = last_good;
       break;
     }
@@ -179,8 +190,8 @@ RunResult ClosedLoopRunner::run(const Eigen::VectorXd& initial_state, const cont
       result.status = step.status == ode::IntegratorStatus::NonFiniteState ? RunStatus::NonFiniteState
                                                                            : RunStatus::IntegratorFailure;
       result.message = "integrator '" + std::string(integrator_->name()) + "' failed (" +
-                       std::string(ode::to_string(step.status)) + ") between t = " + std::to_string(t_s) +
-                       " s and " + std::to_string(t_next_s) + " s: " + step.message;
+                       std::string(ode::to_string(step.status)) + ") between t = " + std::to_string(t_s) + " s and " +
+                       std::to_string(t_next_s) + " s: " + step.message;
       x = last_good;
       break;
     }

@@ -32,14 +32,14 @@
 namespace qsddre::experiments {
 
 enum class RunStatus {
-  Completed,          ///< reached final_time_s
-  NonFiniteState,     ///< the state became NaN/Inf
-  NonFiniteCommand,   ///< the controller returned NaN/Inf
-  IntegratorFailure,  ///< the integrator reported a failure other than a non-finite state
-  EulerSingularity,   ///< the Euler plant reached |cos(pitch)| below its threshold
-  GroundCrash,        ///< z fell below the ground plane
-  EnvelopeExit,       ///< position radius, speed or body rate beyond its bound
-  SolverFailureLimit, ///< the controller's solver failed beyond its limit (Controller::solver_failure_limit_message)
+  Completed,           ///< reached final_time_s
+  NonFiniteState,      ///< the state became NaN/Inf
+  NonFiniteCommand,    ///< the controller returned NaN/Inf
+  IntegratorFailure,   ///< the integrator reported a failure other than a non-finite state
+  EulerSingularity,    ///< the Euler plant reached |cos(pitch)| below its threshold
+  GroundCrash,         ///< z fell below the ground plane
+  EnvelopeExit,        ///< position radius, speed or body rate beyond its bound
+  SolverFailureLimit,  ///< the controller's solver failed beyond its limit (Controller::solver_failure_limit_message)
 };
 [[nodiscard]] std::string_view to_string(RunStatus status);
 
@@ -53,9 +53,9 @@ enum class QuaternionRenormalisation {
 /// generous bounds that only catch divergence).
 struct FlightEnvelope {
   double ground_z_m = -std::numeric_limits<double>::infinity();  ///< stop when z < ground_z_m
-  double max_position_radius_m = 1e3;                              ///< |xi1|
-  double max_speed_m_per_s = 1e3;                                  ///< |xi1_dot|
-  double max_body_rate_rad_per_s = 1e3;                            ///< max_i |nu2_i|
+  double max_position_radius_m = 1e3;                            ///< |xi1|
+  double max_speed_m_per_s = 1e3;                                ///< |xi1_dot|
+  double max_body_rate_rad_per_s = 1e3;                          ///< max_i |nu2_i|
 };
 
 struct ClosedLoopOptions {
@@ -70,18 +70,18 @@ struct ClosedLoopOptions {
 };
 
 struct RunCounters {
-  long control_steps = 0;        ///< intervals integrated
-  long saturated_steps = 0;      ///< control steps with any channel clipped
+  long control_steps = 0;    ///< intervals integrated
+  long saturated_steps = 0;  ///< control steps with any channel clipped
   long thrust_saturations = 0;
-  long torque_saturations = 0;   ///< clipped torque channels, summed over axes
+  long torque_saturations = 0;             ///< clipped torque channels, summed over axes
   ode::IntegratorStats integrator_totals;  ///< summed over all intervals
 };
 
 struct RunResult {
   RunStatus status = RunStatus::Completed;
-  std::string message;             ///< empty when completed
-  double final_time_s = 0.0;       ///< time of final_state
-  Eigen::VectorXd final_state;     ///< last state reached (the rejected one when stopped by a check)
+  std::string message;          ///< empty when completed
+  double final_time_s = 0.0;    ///< time of final_state
+  Eigen::VectorXd final_state;  ///< last state reached (the rejected one when stopped by a check)
   TimeSeries series;
   RunCounters counters;
   [[nodiscard]] bool completed() const { return status == RunStatus::Completed; }

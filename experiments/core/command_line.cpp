@@ -1,19 +1,20 @@
 // See command_line.hpp.
 #include "experiments/core/command_line.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <limits>
 #include <ostream>
 #include <system_error>
-#include <unistd.h>
 
 #include "solvers/common/format.hpp"
 
 namespace qsddre::experiments {
 
-std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std::string_view program,
-                                      std::ostream& out, std::ostream& err) {
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std::string_view program, std::ostream& out,
+                                      std::ostream& err) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -52,7 +53,9 @@ std::string check_number(std::string_view flag, double value, double min, double
 
 namespace {
 
-bool writable(const std::filesystem::path& directory) { return ::access(directory.c_str(), W_OK | X_OK) == 0; }
+bool writable(const std::filesystem::path& directory) {
+  return ::access(directory.c_str(), W_OK | X_OK) == 0;
+}
 
 }  // namespace
 
@@ -66,7 +69,7 @@ std::string check_output_directory(const std::filesystem::path& directory) {
     existing = existing.parent_path();
   if (!std::filesystem::is_directory(existing, ec))
     return flag + (existing == std::filesystem::absolute(directory) ? "exists and is not a directory"
-                                                                     : existing.string() + " is not a directory");
+                                                                    : existing.string() + " is not a directory");
   if (!writable(existing)) return flag + existing.string() + " is not writable";
   return {};
 }

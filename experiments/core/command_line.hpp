@@ -31,8 +31,8 @@ inline constexpr int kExitBadInput = 2;
 /// complete front door of an experiment binary with an --out DIR option.
 [[nodiscard]] std::optional<int> parse_experiment_command_line(CLI::App& app, int argc, char** argv,
                                                                std::string_view program,
-                                                               const std::filesystem::path& out_dir,
-                                                               std::ostream& out, std::ostream& err);
+                                                               const std::filesystem::path& out_dir, std::ostream& out,
+                                                               std::ostream& err);
 
 /// A finite number within [min, max], or a message naming the flag and the
 /// value ("--horizon: must be a finite number >= 0, got nan"); empty if fine.

@@ -44,7 +44,9 @@ void check_flag(std::string_view flag, const std::string& name, const RegistryT&
 
 }  // namespace
 
-std::string registered_plugins_help() { return registered_plugins(); }
+std::string registered_plugins_help() {
+  return registered_plugins();
+}
 
 void apply_overrides(const ExperimentOptions& o, Scenario& s) {
   const auto& solvers = riccati::riccati_solver_registry<6, 3>();
@@ -61,8 +63,8 @@ void apply_overrides(const ExperimentOptions& o, Scenario& s) {
   validate_names(s, "after command-line overrides");
 }
 
-int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run,
-                        std::ostream& out, std::ostream& err) {
+int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run, std::ostream& out,
+                        std::ostream& err) {
   ExperimentOptions options;
   options.out_dir = std::filesystem::path("results") / spec.name;
   options.scenario_file =

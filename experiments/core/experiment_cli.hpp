@@ -61,8 +61,8 @@ using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, c
 
 /// The whole main() of an experiment binary; returns the process exit code
 /// (0 ok, 1 the run itself failed, 2 bad input).
-int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run,
-                        std::ostream& out, std::ostream& err);
+int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run, std::ostream& out,
+                        std::ostream& err);
 
 /// The --help footer listing the registered solvers, integrators and controllers.
 [[nodiscard]] std::string registered_plugins_help();

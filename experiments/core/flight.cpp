@@ -51,7 +51,8 @@ ClosedLoopOptions closed_loop_options(const Scenario& s) {
 }
 
 FlightOutcome fly(const Scenario& s, const std::string& controller_name, const FlightConditions& conditions) {
-  std::unique_ptr<control::Controller> controller = control::controller_registry().create(controller_name, s.controller);
+  std::unique_ptr<control::Controller> controller =
+      control::controller_registry().create(controller_name, s.controller);
   const control::Controller* core = controller.get();  // counters are read from the unwrapped controller
   if (conditions.wrap_controller) controller = conditions.wrap_controller(std::move(controller));
   auto plant = make_plant(controller->plant_kind(), s, conditions);

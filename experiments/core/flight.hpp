@@ -28,7 +28,7 @@ struct FlightOutcome {
   std::string controller;
   control::PlantKind plant = control::PlantKind::Quaternion;
   RunStatus status = RunStatus::Completed;
-  std::string message;      ///< the runner's stop message, empty when completed
+  std::string message;  ///< the runner's stop message, empty when completed
   double stop_time_s = 0.0;
   FlightMetrics metrics;
   double wall_time_s = 0.0;  ///< the closed-loop run only (construction excluded)
@@ -37,7 +37,7 @@ struct FlightOutcome {
   long solver_fallbacks = 0;
   long longest_solver_failure_streak = 0;  ///< consecutive failed steps of one subsystem
   std::string last_solver_failure;
-  TimeSeries series;         ///< runner log plus the derived columns
+  TimeSeries series;  ///< runner log plus the derived columns
   RunCounters counters;
 };
 

@@ -20,9 +20,13 @@ void JsonNode::allow_only(std::initializer_list<std::string_view> keys) const {
     if (known.count(key) == 0) fail(child(key), "unknown key");
 }
 
-JsonNode JsonNode::object(std::string_view key) const { return JsonNode(get(key), child(key), source_, document_); }
+JsonNode JsonNode::object(std::string_view key) const {
+  return JsonNode(get(key), child(key), source_, document_);
+}
 
-double JsonNode::number(std::string_view key) const { return finite_number(get(key), child(key)); }
+double JsonNode::number(std::string_view key) const {
+  return finite_number(get(key), child(key));
+}
 
 double JsonNode::positive(std::string_view key) const {
   const double v = number(key);
@@ -44,8 +48,7 @@ double JsonNode::in_range(std::string_view key, double lo, double hi) const {
 
 long long JsonNode::integer(std::string_view key, long long lo, long long hi) const {
   const json& v = get(key);
-  if (!v.is_number_integer() && !v.is_number_unsigned())
-    fail(child(key), "must be an integer, got " + type_of(v));
+  if (!v.is_number_integer() && !v.is_number_unsigned()) fail(child(key), "must be an integer, got " + type_of(v));
   if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
     fail(child(key), "must be <= " + std::to_string(hi) + ", got " + v.dump());
   const long long i = v.get<long long>();
@@ -108,8 +111,8 @@ std::vector<std::string> JsonNode::strings(std::string_view key) const {
 }
 
 void JsonNode::fail(const std::string& path, const std::string& problem) const {
-  throw ScenarioError(std::string(document_) + " " + std::string(source_) + ": " + (path.empty() ? "/" : path) +
-                      ": " + problem);
+  throw ScenarioError(std::string(document_) + " " + std::string(source_) + ": " + (path.empty() ? "/" : path) + ": " +
+                      problem);
 }
 
 const json& JsonNode::get(std::string_view key) const {

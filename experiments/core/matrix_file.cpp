@@ -18,7 +18,9 @@ namespace {
   throw MatrixFileError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 }  // namespace
 
@@ -46,7 +48,8 @@ Eigen::MatrixXd parse_matrix_text(std::string_view text, const std::string& sour
       if (parsed_end != token.c_str() + token.size() || token.empty())
         fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") is not a number");
       if (errno == ERANGE && (value == HUGE_VAL || value == -HUGE_VAL))
-        fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") overflows a double");
+        fail(source_name, line_number,
+             "'" + token + "' (entry " + std::to_string(entries + 1) + ") overflows a double");
       if (!std::isfinite(value))  // "nan", "inf": strtod reads them, no matrix input may hold them
         fail(source_name, line_number, "'" + token + "' (entry " + std::to_string(entries + 1) + ") is not finite");
       values.push_back(value);

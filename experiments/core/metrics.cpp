@@ -62,8 +62,10 @@ FlightMetrics compute_metrics(const FlightSamples& s, const Eigen::Vector3d& sta
   bool settled = true;
   for (std::size_t i = n; i-- > 0;) {
     if ((s.position_m[i] - target_m).norm() > band_m) {
-      if (i + 1 == n) settled = false;
-      else m.settle_time_s = s.time_s[i + 1];
+      if (i + 1 == n)
+        settled = false;
+      else
+        m.settle_time_s = s.time_s[i + 1];
       break;
     }
   }
@@ -76,9 +78,9 @@ FlightMetrics compute_metrics(const FlightSamples& s, const Eigen::Vector3d& sta
     running_max_z = std::max(running_max_z, z);
     m.altitude_loss_m = std::max(m.altitude_loss_m, running_max_z - z);
     m.min_altitude_m = std::min(m.min_altitude_m, z);
-    m.peak_pitch_deg = std::max(m.peak_pitch_deg,
-                                std::abs(heading_plane_pitch_rad(s.body_to_world[i], options.heading_yaw_rad)) *
-                                    180.0 / std::numbers::pi);
+    m.peak_pitch_deg =
+        std::max(m.peak_pitch_deg, std::abs(heading_plane_pitch_rad(s.body_to_world[i], options.heading_yaw_rad)) *
+                                       180.0 / std::numbers::pi);
     m.peak_thrust_n = std::max(m.peak_thrust_n, s.thrust_n[i]);
     m.peak_torque_nm = std::max(m.peak_torque_nm, s.torque_nm[i].norm());
   }

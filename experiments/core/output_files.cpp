@@ -1,8 +1,9 @@
 #include "experiments/core/output_files.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace qsddre::experiments {
 

@@ -40,8 +40,8 @@ std::string gnuplot_script(const std::vector<Plot>& plots) {
     }
     for (std::size_t i = 0; i < p.lines.size(); ++i) {
       const auto& l = p.lines[i];
-      gp << (i ? ", \\\n     " : "") << quoted(l.csv_file) << (l.every.empty() ? "" : " every " + l.every)
-         << " using " << l.columns << " with " << l.style << " title " << quoted(l.title);
+      gp << (i ? ", \\\n     " : "") << quoted(l.csv_file) << (l.every.empty() ? "" : " every " + l.every) << " using "
+         << l.columns << " with " << l.style << " title " << quoted(l.title);
     }
     gp << "\n";
     if (p.three_d) gp << "unset zlabel\nset view noequal\n";
@@ -57,12 +57,12 @@ PlotOutcome write_plots(const std::filesystem::path& directory, const std::strin
   outcome.script = directory / script_name;
   write_file_atomically(outcome.script, gnuplot_script(plots));
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    outcome.warning = "gnuplot not found on PATH; figures not drawn (script " + outcome.script.string() +
-                      "; install gnuplot-nox)";
+    outcome.warning =
+        "gnuplot not found on PATH; figures not drawn (script " + outcome.script.string() + "; install gnuplot-nox)";
     return outcome;
   }
-  const std::string command = "cd " + shell_quoted(directory.string()) + " && gnuplot " +
-                              shell_quoted(script_name) + " >gnuplot.log 2>&1";
+  const std::string command =
+      "cd " + shell_quoted(directory.string()) + " && gnuplot " + shell_quoted(script_name) + " >gnuplot.log 2>&1";
   const int rc = std::system(command.c_str());
   if (rc != 0) {
     outcome.warning = "gnuplot failed on " + outcome.script.string() + " (exit status " + std::to_string(rc) +

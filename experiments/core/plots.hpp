@@ -12,8 +12,8 @@
 namespace qsddre::experiments {
 
 struct PlotLine {
-  std::string csv_file;  ///< file name relative to the output directory
-  std::string columns;   ///< gnuplot `using` spec with header names, e.g. "\"t_s\":\"x_m\""
+  std::string csv_file;         ///< file name relative to the output directory
+  std::string columns;          ///< gnuplot `using` spec with header names, e.g. "\"t_s\":\"x_m\""
   std::string style = "lines";  ///< gnuplot `with` spec
   std::string title;
   std::string every;  ///< optional gnuplot `every` spec, e.g. "100"
@@ -24,17 +24,17 @@ struct Plot {
   std::string title;
   std::string x_label;
   std::string y_label;
-  std::string z_label;         ///< 3-D plots only
-  bool three_d = false;        ///< splot instead of plot
-  bool equal_axes = false;     ///< 3-D: `set view equal xyz`
+  std::string z_label;      ///< 3-D plots only
+  bool three_d = false;     ///< splot instead of plot
+  bool equal_axes = false;  ///< 3-D: `set view equal xyz`
   std::vector<PlotLine> lines;
   bool log_x = false;  ///< logarithmic x axis
   bool log_y = false;  ///< logarithmic y axis
 };
 
 struct PlotOutcome {
-  bool ran = false;      ///< gnuplot ran and returned 0
-  std::string warning;   ///< why not, when !ran
+  bool ran = false;     ///< gnuplot ran and returned 0
+  std::string warning;  ///< why not, when !ran
   std::filesystem::path script;
 };
 

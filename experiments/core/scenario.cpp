@@ -1,12 +1,11 @@
 #include "experiments/core/scenario.hpp"
 
-#include "experiments/core/json_node.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "experiments/core/json_node.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/common/format.hpp"
 #include "solvers/ode/integrator.hpp"
@@ -19,13 +18,15 @@
 namespace qsddre::experiments {
 namespace {
 
-Eigen::Matrix<double, 6, 6> diagonal6(const Eigen::Matrix<double, 6, 1>& d) { return d.asDiagonal(); }
+Eigen::Matrix<double, 6, 6> diagonal6(const Eigen::Matrix<double, 6, 1>& d) {
+  return d.asDiagonal();
+}
 
 control::SubsystemWeights read_weights(const JsonNode& n) {
   n.allow_only({"Q_diag", "R_diag", "F_diag"});
   control::SubsystemWeights w;
   w.state_weight = diagonal6(n.non_negative_vector<6>("Q_diag"));  // PSD: Q_o has zeros
-  w.input_weight = n.positive_vector<3>("R_diag").asDiagonal();     // R must be positive definite
+  w.input_weight = n.positive_vector<3>("R_diag").asDiagonal();    // R must be positive definite
   w.terminal_weight = diagonal6(n.non_negative_vector<6>("F_diag"));
   return w;
 }
@@ -60,9 +61,8 @@ void check_step_counts(const Scenario& s, std::string_view source) {
 Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   const nlohmann::json root = parse_json_document(json_text, source, "scenario");
   const JsonNode top(root, "", source, "scenario");
-  top.allow_only({"name", "description", "plant", "initial_state", "target", "tf_s", "control_rate_hz",
-                  "log_rate_hz", "integrator", "integrator_max_step_s", "controllers", "sddre", "pd", "smc",
-                  "pitch_override"});
+  top.allow_only({"name", "description", "plant", "initial_state", "target", "tf_s", "control_rate_hz", "log_rate_hz",
+                  "integrator", "integrator_max_step_s", "controllers", "sddre", "pd", "smc", "pitch_override"});
   Scenario s;
   s.name = top.string("name");
   s.description = top.string("description");
@@ -156,6 +156,8 @@ Scenario load_scenario(const std::filesystem::path& path) {
   return parse_scenario(text.str(), path.string());
 }
 
-std::filesystem::path builtin_scenario_directory() { return QSDDRE_SCENARIO_DIR; }
+std::filesystem::path builtin_scenario_directory() {
+  return QSDDRE_SCENARIO_DIR;
+}
 
 }  // namespace qsddre::experiments

@@ -34,7 +34,8 @@ std::string Table::markdown() const {
   }
   auto line = [&](const std::vector<std::string>& cells) {
     std::string out = "|";
-    for (size_t c = 0; c < cells.size(); ++c) out += " " + cells[c] + std::string(width[c] - cells[c].size(), ' ') + " |";
+    for (size_t c = 0; c < cells.size(); ++c)
+      out += " " + cells[c] + std::string(width[c] - cells[c].size(), ' ') + " |";
     return out + "\n";
   };
   std::string out = line(columns_);

@@ -1,6 +1,5 @@
 #include "experiments/study/breakdown_theory.hpp"
 
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>

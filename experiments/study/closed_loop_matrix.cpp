@@ -119,7 +119,8 @@ Table closed_loop_matrix_table(const std::vector<MatrixRow>& rows) {
     t.add_row({r.scenario, r.solver, r.integrator, r.status, Table::number(r.position_error_mm, 4),
                Table::number(r.energy, 6), Table::number(r.max_translation_gain_difference, 3),
                Table::number(r.max_orientation_gain_difference, 3), std::to_string(r.solver_failures),
-               r.solver_failure_detail, std::to_string(r.solver_fallbacks), Table::number(r.wall_time_per_simulated_s, 3)});
+               r.solver_failure_detail, std::to_string(r.solver_fallbacks),
+               Table::number(r.wall_time_per_simulated_s, 3)});
   return t;
 }
 

@@ -35,8 +35,8 @@ IntegratorSetting cvode_setting(ode::CvodeMethod method, double rtol) {
   s.options.absolute_tolerance = rtol * 1e-2;
   s.options.max_step_s = 0.0;  // no hmax: CVODE chooses
   s.accuracy_knob = rtol;
-  s.label = std::string(method == ode::CvodeMethod::Bdf ? "cvode-bdf" : "cvode-adams") +
-            " rtol=" + Table::number(rtol, 2);
+  s.label =
+      std::string(method == ode::CvodeMethod::Bdf ? "cvode-bdf" : "cvode-adams") + " rtol=" + Table::number(rtol, 2);
   return s;
 }
 
@@ -64,7 +64,8 @@ double max_position_error_m(const TimeSeries& a, const TimeSeries& b) {
   double worst = 0.0;
   const std::size_t x = a.column_index("x_m"), y = a.column_index("y_m"), z = a.column_index("z_m");
   for (std::size_t r = 0; r < n; ++r) {
-    const Eigen::Vector3d d(a.value(r, x) - b.value(r, x), a.value(r, y) - b.value(r, y), a.value(r, z) - b.value(r, z));
+    const Eigen::Vector3d d(a.value(r, x) - b.value(r, x), a.value(r, y) - b.value(r, y),
+                            a.value(r, z) - b.value(r, z));
     worst = std::max(worst, d.norm());
   }
   return worst;
@@ -106,8 +107,7 @@ std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCa
     const Flown reference = fly(c, rk4_setting(interval_s, 64), QuaternionRenormalisation::None);
     const Flown finer = fly(c, rk4_setting(interval_s, 128), QuaternionRenormalisation::None);
     const Flown check = fly(c, cvode_setting(ode::CvodeMethod::Bdf, 1e-12), QuaternionRenormalisation::None);
-    if (!reference.result.completed())
-      notes.push_back(c.name + ": reference run stopped: " + reference.result.message);
+    if (!reference.result.completed()) notes.push_back(c.name + ": reference run stopped: " + reference.result.message);
     const double reference_floor = (reference.result.final_state - finer.result.final_state).norm();
     const double reference_accuracy = (reference.result.final_state - check.result.final_state).norm();
     notes.push_back(c.name + " (control interval " + Table::number(interval_s, 3) +
@@ -161,8 +161,10 @@ std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCa
 std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vector<StudyProblem>& problems,
                                                                  const std::vector<double>& horizons_s, bool quick) {
   auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  const std::vector<double> steps = quick ? std::vector<double>{4e-3, 2e-3} : std::vector<double>{8e-3, 4e-3, 2e-3, 1e-3, 5e-4};
-  const std::vector<double> rtols = quick ? std::vector<double>{1e-6} : std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
+  const std::vector<double> steps =
+      quick ? std::vector<double>{4e-3, 2e-3} : std::vector<double>{8e-3, 4e-3, 2e-3, 1e-3, 5e-4};
+  const std::vector<double> rtols =
+      quick ? std::vector<double>{1e-6} : std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
   std::vector<RiccatiIntegrationRow> rows;
   for (const auto& problem : problems) {
     for (double tau : horizons_s) {
@@ -171,8 +173,14 @@ std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vect
         auto solver = registry.create(solver_name, options);
         const auto start = std::chrono::steady_clock::now();
         const auto result = solver->solve(problem.problem, tau);
-        RiccatiIntegrationRow row{solver_name, problem.name, tau, knob, std::nan(""), std::nan(""),
-                                  result.diagnostics.rhs_evaluations, seconds_since(start),
+        RiccatiIntegrationRow row{solver_name,
+                                  problem.name,
+                                  tau,
+                                  knob,
+                                  std::nan(""),
+                                  std::nan(""),
+                                  result.diagnostics.rhs_evaluations,
+                                  seconds_since(start),
                                   std::string(riccati::to_string(result.status))};
         if (result.K.allFinite() && reference.ok)
           row.relative_error = (result.K - reference.K).norm() / reference.K.norm();
@@ -207,8 +215,7 @@ Table plant_study_table(const std::vector<PlantStudyRow>& rows) {
     t.add_row({r.flight, r.setting, r.integrator, Table::number(r.accuracy_knob, 3), r.renormalisation,
                Table::number(r.final_state_error, 3), Table::number(r.max_position_error_m, 3),
                Table::number(r.observed_order, 3), r.order_note, Table::number(r.rhs_evaluations_per_s, 4),
-               Table::number(r.wall_time_per_simulated_s, 3), Table::number(r.max_quaternion_norm_drift, 3),
-               r.status});
+               Table::number(r.wall_time_per_simulated_s, 3), Table::number(r.max_quaternion_norm_drift, 3), r.status});
   return t;
 }
 

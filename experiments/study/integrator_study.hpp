@@ -59,8 +59,8 @@ struct PlantStudyRow {
   /// rk4: log2(error(2h) / error(h)) against the previous (twice as long)
   /// step with the same renormalisation; NaN where order_note says why.
   double observed_order = 0.0;
-  std::string order_note;             ///< empty when observed_order was measured
-  double rhs_evaluations_per_s = 0.0; ///< per simulated second
+  std::string order_note;              ///< empty when observed_order was measured
+  double rhs_evaluations_per_s = 0.0;  ///< per simulated second
   double wall_time_per_simulated_s = 0.0;
   double max_quaternion_norm_drift = 0.0;  ///< max | |q| - 1 | over the logged samples
   std::string status;

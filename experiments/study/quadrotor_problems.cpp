@@ -20,7 +20,9 @@ std::size_t nearest_row(const std::vector<double>& t, double time_s) {
   return static_cast<std::size_t>(it - t.begin());
 }
 
-Scenario builtin(const char* name) { return load_scenario(builtin_scenario_directory() / (std::string(name) + ".json")); }
+Scenario builtin(const char* name) {
+  return load_scenario(builtin_scenario_directory() / (std::string(name) + ".json"));
+}
 
 }  // namespace
 
@@ -57,8 +59,8 @@ std::vector<SampledState> states_along_flight(const Scenario& scenario, const Fl
     std::size_t peak = 0;
     for (std::size_t r = 0; r < pitch.size() && t[r] <= sampling.peak_pitch_search_until_s; ++r)
       if (pitch[r] > pitch[peak]) peak = r;
-    out.push_back(
-        {scenario.name, "t" + Table::number(t[peak], 4) + "_peak_pitch", t[peak], logged_quaternion_state(flown.series, peak)});
+    out.push_back({scenario.name, "t" + Table::number(t[peak], 4) + "_peak_pitch", t[peak],
+                   logged_quaternion_state(flown.series, peak)});
   }
   std::sort(out.begin(), out.end(), [](const SampledState& a, const SampledState& b) { return a.time_s < b.time_s; });
   return out;
@@ -97,8 +99,10 @@ std::vector<StudyProblem> flown_quadrotor_problems(bool quick) {
   regulation_times.times_s = quick ? std::vector<double>{1.0} : std::vector<double>{0.5, 2.0, 5.0, 9.0};
   cobra_times.times_s = quick ? std::vector<double>{} : std::vector<double>{0.5, 2.0, 5.0};
   cobra_times.peak_pitch = true;
-  std::vector<StudyProblem> out = sampled_subsystem_problems(regulation, states_along_flight(regulation, regulation_times));
-  for (auto& p : sampled_subsystem_problems(cobra, states_along_flight(cobra, cobra_times))) out.push_back(std::move(p));
+  std::vector<StudyProblem> out =
+      sampled_subsystem_problems(regulation, states_along_flight(regulation, regulation_times));
+  for (auto& p : sampled_subsystem_problems(cobra, states_along_flight(cobra, cobra_times)))
+    out.push_back(std::move(p));
   return out;
 }
 

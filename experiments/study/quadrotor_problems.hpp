@@ -35,7 +35,7 @@ struct SampledState {
 /// Where to sample a flight.
 struct FlightSampling {
   std::vector<double> times_s;
-  bool peak_pitch = false;           ///< also the state of largest heading-plane pitch
+  bool peak_pitch = false;                 ///< also the state of largest heading-plane pitch
   double peak_pitch_search_until_s = 3.0;  ///< the peak is searched on [0, this] (the Cobra's is near 1.4 s)
 };
 

@@ -66,8 +66,9 @@ std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& pro
         const auto start = std::chrono::steady_clock::now();
         const auto result = solver->solve(problem.problem, horizons_s[h]);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        AccuracyRow row{name, problem.name, horizons_s[h], std::nan(""), std::string(riccati::to_string(result.status)),
-                        false, false, elapsed};
+        AccuracyRow row{
+            name,  problem.name, horizons_s[h], std::nan(""), std::string(riccati::to_string(result.status)),
+            false, false,        elapsed};
         if (result.K.size() == reference[h].size() && result.K.allFinite() && reference[h].size() > 0) {
           row.relative_error = (result.K - reference[h]).norm() / reference[h].norm();
           row.symmetric = is_symmetric(result.K);
@@ -95,25 +96,27 @@ std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& 
     }
     AccuracySummary& s = out[it->second];
     const bool success = row.status == "success";
-    const bool accurate = success && row.relative_error <= kAccurateRelativeError && row.symmetric &&
-                          row.positive_definite;
+    const bool accurate =
+        success && row.relative_error <= kAccurateRelativeError && row.symmetric && row.positive_definite;
     // Silent failure: the solver said success but the number is wrong (1e-6:
     // two orders looser than "accurate", so it is unambiguous).
     if (success && row.solver != kInfiniteHorizonBaseline &&
         !(row.relative_error <= 1e-6 && row.symmetric && row.positive_definite))
       ++s.silent_failures;
     // Rows arrive in increasing horizon: an inaccurate row resets the tail.
-    if (!accurate) s.accurate_from_s = std::nan("");
-    else if (std::isnan(s.accurate_from_s)) s.accurate_from_s = row.horizon_s;
+    if (!accurate)
+      s.accurate_from_s = std::nan("");
+    else if (std::isnan(s.accurate_from_s))
+      s.accurate_from_s = row.horizon_s;
     if (!still_accurate[it->second]) continue;
     if (accurate) {
       s.max_accurate_horizon_s = row.horizon_s;
     } else {
       still_accurate[it->second] = false;
       s.first_failure_horizon_s = row.horizon_s;
-      s.first_failure = !success ? row.status + " at " + Table::number(row.horizon_s, 3) + " s"
-                                 : "error " + Table::number(row.relative_error, 2) + " at " +
-                                       Table::number(row.horizon_s, 3) + " s";
+      s.first_failure =
+          !success ? row.status + " at " + Table::number(row.horizon_s, 3) + " s"
+                   : "error " + Table::number(row.relative_error, 2) + " at " + Table::number(row.horizon_s, 3) + " s";
     }
   }
   return out;
@@ -152,8 +155,8 @@ Table problem_table(const std::vector<StudyProblem>& problems) {
 }
 
 Table accuracy_table(const std::vector<AccuracyRow>& rows) {
-  Table t({"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite",
-           "solve_time_s"});
+  Table t(
+      {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite", "solve_time_s"});
   for (const auto& r : rows)
     t.add_row({r.solver, r.problem, Table::number(r.horizon_s, 4), Table::number(r.relative_error, 3), r.status,
                r.symmetric ? "true" : "false", r.positive_definite ? "true" : "false",

@@ -27,7 +27,7 @@ struct AccuracyRow {
   std::string status;           ///< RiccatiStatus name
   bool symmetric = false;       ///< ||K - K^T||_F <= 1e-12 ||K||_F
   bool positive_definite = false;
-  double solve_time_s = 0.0;    ///< wall time of this solve (orientation only; bench/ is the authority)
+  double solve_time_s = 0.0;  ///< wall time of this solve (orientation only; bench/ is the authority)
 };
 
 struct AccuracySummary {
@@ -73,11 +73,9 @@ inline constexpr const char* kInfiniteHorizonBaseline = "steady-state";
 [[nodiscard]] riccati::RiccatiSolverOptions study_solver_options();
 
 /// Runs every solver in `solvers` (registered names) on every problem and horizon.
-[[nodiscard]] std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& problems,
-                                                          const std::vector<std::string>& solvers,
-                                                          const std::vector<double>& horizons_s,
-                                                          const riccati::RiccatiSolverOptions& options =
-                                                              study_solver_options());
+[[nodiscard]] std::vector<AccuracyRow> run_accuracy_study(
+    const std::vector<StudyProblem>& problems, const std::vector<std::string>& solvers,
+    const std::vector<double>& horizons_s, const riccati::RiccatiSolverOptions& options = study_solver_options());
 
 [[nodiscard]] std::vector<AccuracySummary> summarise_accuracy(const std::vector<AccuracyRow>& rows);
 

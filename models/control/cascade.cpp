@@ -18,9 +18,8 @@ CascadeSetpoint cascade_setpoint(const ControllerOptions& options, double t_s, c
   const double pitch_numerator = u.x() * c + u.y() * sn;
   const double pitch_denominator = u.z() + g;
   // Eq. (26); 0/0 (no specific force at all) keeps the attitude level.
-  s.pitch_des_rad = (pitch_numerator == 0.0 && pitch_denominator == 0.0)
-                        ? 0.0
-                        : std::atan(pitch_numerator / pitch_denominator);
+  s.pitch_des_rad =
+      (pitch_numerator == 0.0 && pitch_denominator == 0.0) ? 0.0 : std::atan(pitch_numerator / pitch_denominator);
   const double force_norm = specific_force.norm();
   // Eq. (27); the asin argument is bounded by 1 in exact arithmetic, clamped for round-off.
   s.roll_des_rad = force_norm > 0.0 ? std::asin(std::clamp((u.x() * sn - u.y() * c) / force_norm, -1.0, 1.0)) : 0.0;

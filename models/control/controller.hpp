@@ -25,7 +25,7 @@ struct Reference {
 };
 
 struct ControlCommand {
-  double thrust_n = 0.0;                              ///< T_B
+  double thrust_n = 0.0;                                ///< T_B
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< tau_B = [tau_x, tau_y, tau_z]
 };
 
@@ -38,8 +38,8 @@ class Controller {
   [[nodiscard]] virtual std::vector<std::string> diagnostic_names() const { return {}; }
   /// state has 13 (Quaternion) or 12 (Euler) entries; diagnostics has
   /// diagnostic_names().size() entries.
-  virtual ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                 const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) = 0;
+  virtual ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                                 Eigen::Ref<Eigen::VectorXd> diagnostics) = 0;
   /// Forgets per-run state (warm starts, held gains, counters).
   virtual void reset() {}
   /// Non-empty once the controller's solver has failed beyond its limit

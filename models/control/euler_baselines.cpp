@@ -32,7 +32,9 @@ EulerView view(const Eigen::Ref<const Eigen::VectorXd>& state, const char* who) 
   return v;
 }
 
-double wrapped(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
+double wrapped(double angle_rad) {
+  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
+}
 
 Eigen::Vector3d attitude_error(const Eigen::Vector3d& eta, const CascadeSetpoint& s) {
   return {eta.x() - s.roll_des_rad, eta.y() - s.pitch_des_rad, wrapped(eta.z() - s.yaw_des_rad)};
@@ -48,8 +50,8 @@ Eigen::Matrix3d kinematic_matrix_rate(const Eigen::Vector3d& eta, const Eigen::V
   const double st = std::sin(eta.y()), ct = std::cos(eta.y());
   const double dp = eta_rate.x(), dt = eta_rate.y();
   Eigen::Matrix3d w_dot;
-  w_dot << 0, 0, -ct * dt,                                  //
-      0, -sp * dp, cp * ct * dp - sp * st * dt,             //
+  w_dot << 0, 0, -ct * dt,                       //
+      0, -sp * dp, cp * ct * dp - sp * st * dt,  //
       0, -cp * dp, -sp * ct * dp - cp * st * dt;
   return w_dot;
 }
@@ -73,7 +75,8 @@ ControlCommand EulerPdController::compute(double t_s, const Eigen::Ref<const Eig
   const CascadeSetpoint s = cascade_setpoint(options_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
   ControlCommand command;
   command.thrust_n = s.thrust_n;
-  command.torque_nm = -g.kp_orientation.cwiseProduct(attitude_error(v.eta, s)) - g.kd_orientation.cwiseProduct(v.eta_rate);
+  command.torque_nm =
+      -g.kp_orientation.cwiseProduct(attitude_error(v.eta, s)) - g.kd_orientation.cwiseProduct(v.eta_rate);
   write_setpoint(s, diagnostics);
   return command;
 }

@@ -22,8 +22,8 @@ Eigen::Matrix3d checked_inverse(const Eigen::Matrix3d& r, const char* what) {
 }
 
 /// Records a solve in the counters; returns whether K may be used.
-bool accept(const riccati::SubsystemRiccatiSolver::Result& result, long& failures, long& warm_starts,
-            long& fallbacks, long& streak, long& longest_streak) {
+bool accept(const riccati::SubsystemRiccatiSolver::Result& result, long& failures, long& warm_starts, long& fallbacks,
+            long& streak, long& longest_streak) {
   if (result.diagnostics.warm_started) ++warm_starts;
   if (result.diagnostics.fell_back) ++fallbacks;
   if (!result.ok()) {
@@ -122,8 +122,7 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
 
   // 2. Thrust and desired attitude, Eqs. (26), (27), (5).
   Quaternion q = x.segment<4>(qs::kQuaternion);
-  const CascadeSetpoint setpoint =
-      cascade_setpoint(options_, t_s, u_t, quadrotor::thrust_axis(q), reference.yaw_rad);
+  const CascadeSetpoint setpoint = cascade_setpoint(options_, t_s, u_t, quadrotor::thrust_axis(q), reference.yaw_rad);
   const Quaternion q_des = quadrotor::quaternion_from_euler(
       Eigen::Vector3d(setpoint.roll_des_rad, setpoint.pitch_des_rad, setpoint.yaw_des_rad));
 
@@ -150,13 +149,11 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
   if (failure_limit_message_.empty() &&
       (counters_.translation_failure_streak > limit || counters_.orientation_failure_streak > limit)) {
     const bool translation = counters_.translation_failure_streak > limit;
-    failure_limit_message_ = std::string(translation ? "translation" : "orientation") + " solver '" +
-                             std::string(translation ? translation_solver_->name() : orientation_solver_->name()) +
-                             "' failed " +
-                             std::to_string(translation ? counters_.translation_failure_streak
-                                                        : counters_.orientation_failure_streak) +
-                             " consecutive control steps (limit " + std::to_string(limit) +
-                             "); last failure: " + last_failure_;
+    failure_limit_message_ =
+        std::string(translation ? "translation" : "orientation") + " solver '" +
+        std::string(translation ? translation_solver_->name() : orientation_solver_->name()) + "' failed " +
+        std::to_string(translation ? counters_.translation_failure_streak : counters_.orientation_failure_streak) +
+        " consecutive control steps (limit " + std::to_string(limit) + "); last failure: " + last_failure_;
   }
 
   ControlCommand command;
@@ -165,9 +162,9 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
                       orientation_gain_matrix_ * orientation_error;
 
   if (diagnostics.size() >= 14) {
-    diagnostics.head<14>() << horizon_s, static_cast<double>(kt.status), static_cast<double>(counters_.translation_failures),
-        kt.diagnostics.warm_started ? 1.0 : 0.0, kt.diagnostics.fell_back ? 1.0 : 0.0,
-        kt.diagnostics.relative_residual, static_cast<double>(ko.status),
+    diagnostics.head<14>() << horizon_s, static_cast<double>(kt.status),
+        static_cast<double>(counters_.translation_failures), kt.diagnostics.warm_started ? 1.0 : 0.0,
+        kt.diagnostics.fell_back ? 1.0 : 0.0, kt.diagnostics.relative_residual, static_cast<double>(ko.status),
         static_cast<double>(counters_.orientation_failures), ko.diagnostics.warm_started ? 1.0 : 0.0,
         ko.diagnostics.fell_back ? 1.0 : 0.0, ko.diagnostics.relative_residual, setpoint.roll_des_rad,
         setpoint.pitch_des_rad, setpoint.pitch_override_active ? 1.0 : 0.0;

@@ -47,7 +47,7 @@ struct SddreCounters {
   long orientation_fallbacks = 0;
   long translation_failure_streak = 0;  ///< consecutive failed steps, now
   long orientation_failure_streak = 0;
-  long longest_failure_streak = 0;      ///< over the run, either subsystem
+  long longest_failure_streak = 0;  ///< over the run, either subsystem
 };
 
 class SddreController final : public Controller {

@@ -14,8 +14,8 @@ namespace qsddre::quadrotor {
 
 struct ActuatorLimits {
   bool enabled = false;
-  double min_thrust_n = 0.0;                                           ///< T_B lower bound, N
-  double max_thrust_n = std::numeric_limits<double>::infinity();       ///< T_B upper bound, N
+  double min_thrust_n = 0.0;                                      ///< T_B lower bound, N
+  double max_thrust_n = std::numeric_limits<double>::infinity();  ///< T_B upper bound, N
   /// Symmetric bound |tau_i| <= max_torque_nm(i) per body axis, N m.
   Eigen::Vector3d max_torque_nm = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
 };

@@ -56,8 +56,7 @@ bool EulerPlant::near_singularity(const Eigen::Ref<const Eigen::VectorXd>& x) co
   return !(std::abs(std::cos(x(es::kEuler + 1))) >= options_.min_abs_cos_pitch);
 }
 
-void EulerPlant::rhs(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x,
-                     Eigen::Ref<Eigen::VectorXd> dxdt) const {
+void EulerPlant::rhs(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dxdt) const {
   if (near_singularity(x)) mark_singular_rhs_evaluated();
   dxdt = euler_plant_derivative(parameters(), x, held_input());
 }

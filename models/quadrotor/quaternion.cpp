@@ -13,7 +13,9 @@ namespace {
 constexpr double kGimbalLockSinPitch = 1.0 - 8.9e-16;
 }  // namespace
 
-Quaternion identity_quaternion() { return Quaternion(1.0, 0.0, 0.0, 0.0); }
+Quaternion identity_quaternion() {
+  return Quaternion(1.0, 0.0, 0.0, 0.0);
+}
 
 // Eq. (3)
 Eigen::Matrix4d quaternion_product_matrix(const Quaternion& q) {
@@ -25,10 +27,14 @@ Eigen::Matrix4d quaternion_product_matrix(const Quaternion& q) {
   return m;
 }
 
-Quaternion quaternion_product(const Quaternion& q, const Quaternion& p) { return quaternion_product_matrix(q) * p; }
+Quaternion quaternion_product(const Quaternion& q, const Quaternion& p) {
+  return quaternion_product_matrix(q) * p;
+}
 
 // Eq. (2)
-Quaternion quaternion_conjugate(const Quaternion& q) { return Quaternion(q(0), -q(1), -q(2), -q(3)); }
+Quaternion quaternion_conjugate(const Quaternion& q) {
+  return Quaternion(q(0), -q(1), -q(2), -q(3));
+}
 
 // R(q) as printed under Eq. (3)
 Eigen::Matrix3d rotation_matrix(const Quaternion& q) {
@@ -83,8 +89,7 @@ Eigen::Matrix3d rotation_matrix_from_euler(const Eigen::Vector3d& rpy) {
 Quaternion quaternion_from_rotation_matrix(const Eigen::Matrix3d& r) {
   // Shepperd: 4 q_i^2 for the four components; pivot on the largest.
   const double trace = r.trace();
-  const double d0 = 1 + trace, d1 = 1 + 2 * r(0, 0) - trace, d2 = 1 + 2 * r(1, 1) - trace,
-               d3 = 1 + 2 * r(2, 2) - trace;
+  const double d0 = 1 + trace, d1 = 1 + 2 * r(0, 0) - trace, d2 = 1 + 2 * r(1, 1) - trace, d3 = 1 + 2 * r(2, 2) - trace;
   Quaternion q;
   if (d0 >= d1 && d0 >= d2 && d0 >= d3) {
     const double s = 2 * std::sqrt(d0);  // 4 q0
@@ -128,7 +133,9 @@ Quaternion normalized_quaternion(const Quaternion& q) {
   return q / norm;
 }
 
-Quaternion canonical_hemisphere(const Quaternion& q) { return q(0) < 0.0 ? Quaternion(-q) : q; }
+Quaternion canonical_hemisphere(const Quaternion& q) {
+  return q(0) < 0.0 ? Quaternion(-q) : q;
+}
 
 Eigen::Matrix3d cross_product_matrix(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;

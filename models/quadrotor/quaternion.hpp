@@ -70,7 +70,7 @@ using Quaternion = Eigen::Vector4d;  ///< [q0, q1, q2, q3], scalar first
 
 struct AxisAngle {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit vector
-  double angle_rad = 0.0;                            ///< in [0, pi]
+  double angle_rad = 0.0;                           ///< in [0, pi]
 };
 
 /// Inverse of Eq. (1) for the canonical representative of q (so the angle

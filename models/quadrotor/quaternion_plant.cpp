@@ -64,8 +64,8 @@ Eigen::VectorXd QuaternionPlant::rest_state(const Eigen::Vector3d& position_m,
 }
 
 std::vector<std::string> QuaternionPlant::state_names() const {
-  return {"x_m",          "y_m",          "z_m",          "q0",           "q1",           "q2",           "q3",
-          "vx_m_per_s",   "vy_m_per_s",   "vz_m_per_s",   "p_rad_per_s",  "q_rad_per_s",  "r_rad_per_s"};
+  return {"x_m",        "y_m",        "z_m",        "q0",          "q1",          "q2",         "q3",
+          "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "p_rad_per_s", "q_rad_per_s", "r_rad_per_s"};
 }
 
 }  // namespace qsddre::quadrotor

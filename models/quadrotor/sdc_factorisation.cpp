@@ -57,8 +57,7 @@ Eigen::Vector3d translation_subsystem_input(const QuadrotorParameters& p, const 
                                             const SdcOptions& options) {
   Eigen::Vector3d force_n = thrust_axis(x.segment<4>(qs::kQuaternion)) * thrust_n;
   force_n(2) -= p.mass_kg * p.gravity_m_per_s2;
-  return options.translation_input == TranslationInput::Acceleration ? Eigen::Vector3d(force_n / p.mass_kg)
-                                                                      : force_n;
+  return options.translation_input == TranslationInput::Acceleration ? Eigen::Vector3d(force_n / p.mass_kg) : force_n;
 }
 
 }  // namespace qsddre::quadrotor

@@ -32,8 +32,7 @@ class Registry {
   /// name is empty or already taken (a silent overwrite would hide a typo).
   void add(std::string name, std::string description, Factory factory) {
     if (name.empty()) throw std::invalid_argument(kind_ + " name must not be empty");
-    if (entries_.count(name) != 0)
-      throw std::invalid_argument(kind_ + " '" + name + "' is already registered");
+    if (entries_.count(name) != 0) throw std::invalid_argument(kind_ + " '" + name + "' is already registered");
     entries_.emplace(std::move(name), Entry{std::move(description), std::move(factory)});
   }
 
@@ -46,8 +45,7 @@ class Registry {
   [[nodiscard]] std::unique_ptr<Base> create(std::string_view name, const Options& options = {}) const {
     const auto it = entries_.find(std::string(name));
     if (it == entries_.end()) {
-      throw UnknownNameError("unknown " + kind_ + " '" + std::string(name) +
-                             "'; valid choices: " + joined_names());
+      throw UnknownNameError("unknown " + kind_ + " '" + std::string(name) + "'; valid choices: " + joined_names());
     }
     return it->second.factory(options);
   }

@@ -64,8 +64,7 @@ struct CvodeIntegrator::Workspace {
   Workspace(Eigen::Index dimension, const IntegratorOptions& options);
 
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data);
-  static void error_handler(int error_code, const char* module, const char* function, char* message,
-                            void* user_data);
+  static void error_handler(int error_code, const char* module, const char* function, char* message, void* user_data);
 
   Eigen::Index dimension;
   std::unique_ptr<_SUNContext, ContextDeleter> context;
@@ -135,8 +134,8 @@ int CvodeIntegrator::Workspace::rhs(realtype t, N_Vector y, N_Vector ydot, void*
   return 0;
 }
 
-void CvodeIntegrator::Workspace::error_handler(int error_code, const char* module, const char* function,
-                                               char* message, void* user_data) {
+void CvodeIntegrator::Workspace::error_handler(int error_code, const char* module, const char* function, char* message,
+                                               void* user_data) {
   if (error_code == CV_WARNING) return;  // warnings are not failures; library code never prints
   auto& ws = *static_cast<Workspace*>(user_data);
   ws.last_error = std::string(module) + "/" + function + ": " + message;
@@ -156,24 +155,31 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options) : options_(op
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-long CvodeIntegrator::memory_creations() const { return workspace_ ? workspace_->creations : 0; }
+long CvodeIntegrator::memory_creations() const {
+  return workspace_ ? workspace_->creations : 0;
+}
 
 namespace {
 
 IntegratorStatus status_of(int flag, bool non_finite_rhs) {
   switch (flag) {
-    case CV_TOO_MUCH_WORK: return IntegratorStatus::TooMuchWork;
+    case CV_TOO_MUCH_WORK:
+      return IntegratorStatus::TooMuchWork;
     case CV_TOO_MUCH_ACC:
-    case CV_ERR_FAILURE: return IntegratorStatus::ErrorTestFailure;
+    case CV_ERR_FAILURE:
+      return IntegratorStatus::ErrorTestFailure;
     case CV_CONV_FAILURE:
     case CV_NLS_FAIL:
     case CV_LSETUP_FAIL:
-    case CV_LSOLVE_FAIL: return non_finite_rhs ? IntegratorStatus::NonFiniteState : IntegratorStatus::ConvergenceFailure;
+    case CV_LSOLVE_FAIL:
+      return non_finite_rhs ? IntegratorStatus::NonFiniteState : IntegratorStatus::ConvergenceFailure;
     case CV_RHSFUNC_FAIL:
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:
-    case CV_UNREC_RHSFUNC_ERR: return non_finite_rhs ? IntegratorStatus::NonFiniteState : IntegratorStatus::SolverFailure;
-    default: return IntegratorStatus::SolverFailure;
+    case CV_UNREC_RHSFUNC_ERR:
+      return non_finite_rhs ? IntegratorStatus::NonFiniteState : IntegratorStatus::SolverFailure;
+    default:
+      return IntegratorStatus::SolverFailure;
   }
 }
 
@@ -205,7 +211,8 @@ IntegrationResult CvodeIntegrator::do_integrate(const OdeSystem& system, double 
   auto fail = [&](IntegratorStatus status, const std::string& call, int flag) {
     std::ostringstream os;
     os << "cvode: " << call << " returned " << flag_name(flag) << " (" << flag << ")";
-    if (status == IntegratorStatus::NonFiniteState) os << "; the right-hand side was non-finite at t = " << ws.non_finite_rhs_t;
+    if (status == IntegratorStatus::NonFiniteState)
+      os << "; the right-hand side was non-finite at t = " << ws.non_finite_rhs_t;
     if (!ws.last_error.empty()) os << "; " << ws.last_error;
     result.status = status;
     result.message = os.str();

@@ -31,8 +31,7 @@ class CvodeIntegrator final : public Integrator {
   [[nodiscard]] long memory_creations() const;
 
  protected:
-  IntegrationResult do_integrate(const OdeSystem& system, double t0, double t1,
-                                 Eigen::Ref<Eigen::VectorXd> x) override;
+  IntegrationResult do_integrate(const OdeSystem& system, double t0, double t1, Eigen::Ref<Eigen::VectorXd> x) override;
 
  private:
   struct Workspace;

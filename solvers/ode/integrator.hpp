@@ -20,18 +20,17 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   [[nodiscard]] virtual int dimension() const = 0;
   /// Writes f(t, x) into dxdt (already sized dimension()). Must not allocate.
-  virtual void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
-                   Eigen::Ref<Eigen::VectorXd> dxdt) const = 0;
+  virtual void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dxdt) const = 0;
 };
 
 enum class IntegratorStatus {
   Success,
-  InvalidInput,         ///< non-finite t0/t1/x, dimension mismatch
-  NonFiniteState,       ///< the solution became NaN/Inf
-  TooMuchWork,          ///< max steps reached before t1
-  ErrorTestFailure,     ///< repeated error-test failures / step size too small
-  ConvergenceFailure,   ///< nonlinear/linear solver failed to converge
-  SolverFailure,        ///< any other failure of the underlying library
+  InvalidInput,        ///< non-finite t0/t1/x, dimension mismatch
+  NonFiniteState,      ///< the solution became NaN/Inf
+  TooMuchWork,         ///< max steps reached before t1
+  ErrorTestFailure,    ///< repeated error-test failures / step size too small
+  ConvergenceFailure,  ///< nonlinear/linear solver failed to converge
+  SolverFailure,       ///< any other failure of the underlying library
 };
 
 [[nodiscard]] std::string_view to_string(IntegratorStatus status);
@@ -56,11 +55,11 @@ enum class CvodeMethod { Bdf, Adams };
 
 /// Options shared by every registered integrator; each uses what applies.
 struct IntegratorOptions {
-  double max_step_s = 1e-3;       ///< rk4: maximum sub-step; cvode: hmax (0 = none)
-  double relative_tolerance = 1e-8;  ///< cvode rtol
-  double absolute_tolerance = 1e-10; ///< cvode atol
+  double max_step_s = 1e-3;           ///< rk4: maximum sub-step; cvode: hmax (0 = none)
+  double relative_tolerance = 1e-8;   ///< cvode rtol
+  double absolute_tolerance = 1e-10;  ///< cvode atol
   CvodeMethod cvode_method = CvodeMethod::Bdf;
-  long max_steps = 500000;        ///< cvode mxstep per call
+  long max_steps = 500000;  ///< cvode mxstep per call
 };
 
 class Integrator {

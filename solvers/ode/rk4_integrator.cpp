@@ -13,7 +13,8 @@ Rk4Integrator::Rk4Integrator(const IntegratorOptions& options)
     : max_step_s_(options.max_step_s), max_steps_(options.max_steps) {
   if (!(max_step_s_ > 0.0) || !std::isfinite(max_step_s_))
     throw std::invalid_argument("rk4: max_step_s must be positive and finite, got " + std::to_string(max_step_s_));
-  if (max_steps_ <= 0) throw std::invalid_argument("rk4: max_steps must be positive, got " + std::to_string(max_steps_));
+  if (max_steps_ <= 0)
+    throw std::invalid_argument("rk4: max_steps must be positive, got " + std::to_string(max_steps_));
 }
 
 long Rk4Integrator::step_count(double t0, double t1) const {
@@ -65,8 +66,8 @@ IntegrationResult Rk4Integrator::do_integrate(const OdeSystem& system, double t0
     result.stats.rhs_evaluations += 4;
     if (!x.allFinite()) {
       std::ostringstream os;
-      os << "rk4: state became non-finite in the step from t = " << t << " to t = " << t + h << " (step "
-         << i + 1 << " of " << steps << ", h = " << h << ")";
+      os << "rk4: state became non-finite in the step from t = " << t << " to t = " << t + h << " (step " << i + 1
+         << " of " << steps << ", h = " << h << ")";
       x = last_good_;
       result.status = IntegratorStatus::NonFiniteState;
       result.message = os.str();

@@ -24,8 +24,7 @@ class Rk4Integrator final : public Integrator {
   [[nodiscard]] long step_count(double t0, double t1) const;
 
  protected:
-  IntegrationResult do_integrate(const OdeSystem& system, double t0, double t1,
-                                 Eigen::Ref<Eigen::VectorXd> x) override;
+  IntegrationResult do_integrate(const OdeSystem& system, double t0, double t1, Eigen::Ref<Eigen::VectorXd> x) override;
 
  private:
   void resize(Eigen::Index dimension);

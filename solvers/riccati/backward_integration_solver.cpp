@@ -24,7 +24,9 @@ ode::IntegratorOptions integrator_options(BackwardIntegrator kind, const Riccati
   return io;
 }
 
-const char* integrator_name(BackwardIntegrator kind) { return kind == BackwardIntegrator::Rk4 ? "rk4" : "cvode"; }
+const char* integrator_name(BackwardIntegrator kind) {
+  return kind == BackwardIntegrator::Rk4 ? "rk4" : "cvode";
+}
 
 }  // namespace
 
@@ -32,7 +34,8 @@ template <int N, int M>
 BackwardIntegrationSolver<N, M>::BackwardIntegrationSolver(BackwardIntegrator kind, const RiccatiSolverOptions& options)
     : kind_(kind),
       options_(options),
-      answer_integrator_(ode::integrator_registry().create(integrator_name(kind), integrator_options(kind, options, false))),
+      answer_integrator_(
+          ode::integrator_registry().create(integrator_name(kind), integrator_options(kind, options, false))),
       comparison_integrator_(
           ode::integrator_registry().create(integrator_name(kind), integrator_options(kind, options, true))),
       // rk4: two halves of the horizon with steps <= h, so the comparison run
@@ -110,7 +113,8 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
   os.precision(3);
   if (!comparison.ok()) {
     result.status = RiccatiStatus::InaccurateResult;
-    os << name() << ": cannot vouch for K: the comparison run (" << (kind_ == BackwardIntegrator::Rk4 ? "2 x max_step_s" : "10 x tolerances")
+    os << name() << ": cannot vouch for K: the comparison run ("
+       << (kind_ == BackwardIntegrator::Rk4 ? "2 x max_step_s" : "10 x tolerances")
        << ") failed: " << comparison.message;
     result.message = os.str();
     return;

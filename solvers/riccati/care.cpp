@@ -1,6 +1,5 @@
 // CARE by the ordered Schur method and by Newton–Kleinman (see care.hpp).
 #include "solvers/riccati/care.hpp"
-#include "solvers/common/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solvers/common/format.hpp"
 #include "solvers/riccati/care_residual.hpp"
 #include "solvers/riccati/lapack.hpp"
 
@@ -15,15 +15,18 @@ namespace qsddre::riccati {
 
 namespace {
 
-
 // dgees selectors: eigenvalues that go to the top-left block T11.
-int select_open_left_half_plane(const double* real_part, const double* /*imag_part*/) { return *real_part < 0.0; }
-int select_open_right_half_plane(const double* real_part, const double* /*imag_part*/) { return *real_part > 0.0; }
+int select_open_left_half_plane(const double* real_part, const double* /*imag_part*/) {
+  return *real_part < 0.0;
+}
+int select_open_right_half_plane(const double* real_part, const double* /*imag_part*/) {
+  return *real_part > 0.0;
+}
 
-void check_shapes(Eigen::Index n, const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& S,
-                  const Eigen::Ref<const Eigen::MatrixXd>& Q, Eigen::Index x_rows, Eigen::Index x_cols) {
-  if (A.cols() != n || S.rows() != n || S.cols() != n || Q.rows() != n || Q.cols() != n || x_rows != n ||
-      x_cols != n)
+void check_shapes(Eigen::Index n, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                  const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& Q,
+                  Eigen::Index x_rows, Eigen::Index x_cols) {
+  if (A.cols() != n || S.rows() != n || S.cols() != n || Q.rows() != n || Q.cols() != n || x_rows != n || x_cols != n)
     throw std::invalid_argument("CareSolver: A, S, Q, X must all be n x n");
 }
 
@@ -103,9 +106,9 @@ CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A,
   for (int step = 1; step <= options.max_refinement_steps; ++step) {
     const double abscissa = closed_loop_lyapunov(A, S, X_iter_, residual_, options.root, X_next_);  // X_next_ = D
     if (!(abscissa < 0.0)) break;  // no solution, or not (no longer) the requested root's closed loop
-    X_next_ += X_iter_;  // D and X_iter_ exactly symmetric, so is their sum
+    X_next_ += X_iter_;            // D and X_iter_ exactly symmetric, so is their sum
     const double residual = relative_residual(A, S, Q, X_next_);  // residual_ = R(X_next_)
-    if (!(residual < best_residual)) break;  // rounding level reached: no further gain
+    if (!(residual < best_residual)) break;                       // rounding level reached: no further gain
     best_residual = residual;
     X_iter_ = X_next_;
     report.refinement_steps = step;
@@ -201,12 +204,13 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
     if (twin < g) {
       const auto twin_states = states_of(twin);
       for (Eigen::Index j = 0; j < k; ++j)  // disjoint entries: no aliasing, no temporary
-        for (Eigen::Index i = 0; i < k; ++i) assembled_X_(states(i), states(j)) = assembled_X_(twin_states(i), twin_states(j));
+        for (Eigen::Index i = 0; i < k; ++i)
+          assembled_X_(states(i), states(j)) = assembled_X_(twin_states(i), twin_states(j));
       ++report.repeated_groups;
       continue;
     }
-    Eigen::Map<Matrix> group_A(group_A_.data(), k, k), group_S(group_S_.data(), k, k),
-        group_Q(group_Q_.data(), k, k), group_X(group_X_.data(), k, k);
+    Eigen::Map<Matrix> group_A(group_A_.data(), k, k), group_S(group_S_.data(), k, k), group_Q(group_Q_.data(), k, k),
+        group_X(group_X_.data(), k, k);
     group_A = A(states, states);
     group_S = S(states, states);
     group_Q = Q(states, states);
@@ -229,8 +233,7 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
 }
 
 CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
-                                  const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
-                                  Eigen::Ref<Matrix> X) {
+                                  const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X) {
   CareReport report;
   const Eigen::Index k = A.rows();
   const int n = static_cast<int>(k);

@@ -86,15 +86,15 @@ struct CareReport {
   RiccatiStatus status = RiccatiStatus::Success;
   std::string message;  ///< empty on success; names the quantity and its value otherwise
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< ||res||_F / ||X||_F
-  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< dgecon, 1-norm (Schur only; min over groups)
+  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();  ///< dgecon, 1-norm (Schur only; min over groups)
   int decoupled_groups = 1;  ///< independent CAREs the Schur method split the problem into (Decoupling::On)
   int repeated_groups = 0;   ///< of those, groups identical to an earlier one, whose root was copied
   /// Spectral abscissa of the matrix that must be stable: A - S X for the
   /// stabilising root, -(A - S X) for the anti-stabilising one (< 0 = as requested).
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;      ///< Newton iterations (0 for Schur)
-  int refinement_steps = 0;  ///< Newton refinement steps taken after the Schur method (max_refinement_steps)
-  bool fell_back = false;  ///< Newton (or the sign method) did not converge; result is from the Schur method
+  int iterations = 0;         ///< Newton iterations (0 for Schur)
+  int refinement_steps = 0;   ///< Newton refinement steps taken after the Schur method (max_refinement_steps)
+  bool fell_back = false;     ///< Newton (or the sign method) did not converge; result is from the Schur method
   bool warm_started = false;  ///< started from the previous root (Newton–Kleinman)
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
 };
@@ -144,8 +144,8 @@ class CareSolver {
                               Eigen::Ref<Matrix> Y);
   /// finish(), then Newton refinement of an InaccurateResult root.
   CareReport finish_with_refinement(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
-                                    const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
-                                    Eigen::Ref<Matrix> X, CareReport report);
+                                    const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X,
+                                    CareReport report);
   CareReport finish(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                     const Eigen::Ref<const Matrix>& Q, const CareOptions& options, Eigen::Ref<Matrix> X,
                     CareReport report);

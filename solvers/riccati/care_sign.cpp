@@ -178,8 +178,8 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   inverse_root_gap_.resize(n, n);
   inverse_root_gap_ = -0.25 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
   report.basis_conditioning = extract_roots_from_top_blocks(options);
-  bool accepted = report.basis_conditioning >= options.min_rcond_u11 && stabilizing_.allFinite() &&
-                  anti_stabilizing_.allFinite();
+  bool accepted =
+      report.basis_conditioning >= options.min_rcond_u11 && stabilizing_.allFinite() && anti_stabilizing_.allFinite();
   if (accepted) {
     compute_residuals(A, S, Q, report);
     accepted = std::max(report.stabilizing_relative_residual, report.anti_stabilizing_relative_residual) <=

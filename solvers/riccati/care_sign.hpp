@@ -101,7 +101,7 @@ class SignFunctionCare {
   MatN E_, F_, G_, M_, N_, K_, product_;
   Eigen::PartialPivLU<MatH> lu_;
   Basis basis_, rhs_;
-  Eigen::HouseholderQR<Basis> qr_;  // dynamic size only (least_squares_solve)
+  Eigen::HouseholderQR<Basis> qr_;    // dynamic size only (least_squares_solve)
   Eigen::PartialPivLU<MatN> lu_top_;  // dynamic size only (invert_with_pivots)
   MatN stabilizing_, anti_stabilizing_, inverse_root_gap_, w12_inverse_, work_, residual_;
 };

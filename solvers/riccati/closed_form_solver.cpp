@@ -1,11 +1,11 @@
 // Closed-form finite-horizon solver, paper Section 5 (see closed_form_solver.hpp).
 #include "solvers/riccati/closed_form_solver.hpp"
-#include "solvers/common/format.hpp"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "solvers/common/format.hpp"
 #include "solvers/riccati/matrix_exponential.hpp"
 #include "solvers/riccati/small_inverse.hpp"
 #include "solvers/riccati/small_product.hpp"
@@ -107,8 +107,9 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = d;
       result.status = RiccatiStatus::SingularTerminalDifference;
-      result.message = "F - K_ss is singular: rcond(F - K_ss) = 1 / (||F - K_ss||_F ||(F - K_ss)^-1||_F) = " + format_number(rcond) + ", ||F - K_ss||_F = " +
-                       format_number(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
+      result.message =
+          "F - K_ss is singular: rcond(F - K_ss) = 1 / (||F - K_ss||_F ||(F - K_ss)^-1||_F) = " + format_number(rcond) +
+          ", ||F - K_ss||_F = " + format_number(work_.norm()) + " (the closed form needs Pf = (F - K_ss)^-1)";
       return false;
     }
     D_ -= E_;
@@ -152,7 +153,8 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   P_ += E_;
   if (!P_.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
-    result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " + format_number(tau) + " s";
+    result.message = "P of Eq. (21) overflowed: ||exp(-Acl tau)||_F = " + format_number(ex.norm) +
+                     " at tau = " + format_number(tau) + " s";
     return;
   }
   // K = K_ss + P^-1 (a singular P shows as a non-finite or huge P^-1 below)
@@ -181,13 +183,14 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
       k_error / std::max({result.K.norm(), K_ss_.norm(), std::numeric_limits<double>::min()});
   if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
-    result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + format_number(ex.norm) + " at tau = " +
-                     format_number(tau) + " s";
+    result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + format_number(ex.norm) +
+                     " at tau = " + format_number(tau) + " s";
   } else if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
     result.status = RiccatiStatus::InaccurateResult;
-    result.message = "closed-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
-                     " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) +
-                     " s (||exp(-Acl tau)||_F = " + format_number(ex.norm) + ", ||P^-1||_F = " + format_number(pinv_norm) + ")";
+    result.message =
+        "closed-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
+        " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) +
+        " s (||exp(-Acl tau)||_F = " + format_number(ex.norm) + ", ||P^-1||_F = " + format_number(pinv_norm) + ")";
   }
 }
 

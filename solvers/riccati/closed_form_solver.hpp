@@ -35,8 +35,8 @@
 // F = K_ss (to the accuracy of K_ss) gives K = F for every horizon; another
 // singular F - K_ss is SingularTerminalDifference.
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <Eigen/LU>
 
 #include "solvers/riccati/care_root_tracker.hpp"

@@ -29,8 +29,7 @@ struct FaultSchedule {
   RiccatiStatus status = RiccatiStatus::NotConverged;
 
   /// Calls first, first + 1, ..., first + count - 1 fail.
-  [[nodiscard]] static FaultSchedule range(long first, long count,
-                                           RiccatiStatus status = RiccatiStatus::NotConverged);
+  [[nodiscard]] static FaultSchedule range(long first, long count, RiccatiStatus status = RiccatiStatus::NotConverged);
 };
 
 template <int N, int M>

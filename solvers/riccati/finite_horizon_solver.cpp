@@ -1,34 +1,53 @@
 // Validation and result checks shared by every finite-horizon Riccati solver.
 #include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/common/format.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
+#include "solvers/common/format.hpp"
+
 namespace qsddre::riccati {
 
 std::string_view to_string(RiccatiStatus status) {
   switch (status) {
-    case RiccatiStatus::Success: return "success";
-    case RiccatiStatus::NonFiniteInput: return "non-finite-input";
-    case RiccatiStatus::DimensionMismatch: return "dimension-mismatch";
-    case RiccatiStatus::RNotPositiveDefinite: return "r-not-positive-definite";
-    case RiccatiStatus::QNotSymmetricPsd: return "q-not-symmetric-psd";
-    case RiccatiStatus::FNotSymmetricPsd: return "f-not-symmetric-psd";
-    case RiccatiStatus::NegativeHorizon: return "negative-horizon";
-    case RiccatiStatus::HamiltonianImaginaryAxis: return "hamiltonian-imaginary-axis";
-    case RiccatiStatus::NoStabilizingSolution: return "no-stabilizing-solution";
-    case RiccatiStatus::SingularTerminalDifference: return "singular-terminal-difference";
-    case RiccatiStatus::ExponentialOverflow: return "exponential-overflow";
-    case RiccatiStatus::NotConverged: return "not-converged";
-    case RiccatiStatus::IntegratorFailure: return "integrator-failure";
-    case RiccatiStatus::LossOfSymmetry: return "loss-of-symmetry";
-    case RiccatiStatus::LossOfDefiniteness: return "loss-of-definiteness";
-    case RiccatiStatus::InaccurateResult: return "inaccurate-result";
-    case RiccatiStatus::SingularLyapunovOperator: return "singular-lyapunov-operator";
-    case RiccatiStatus::NonFiniteIntermediate: return "non-finite-intermediate";
+    case RiccatiStatus::Success:
+      return "success";
+    case RiccatiStatus::NonFiniteInput:
+      return "non-finite-input";
+    case RiccatiStatus::DimensionMismatch:
+      return "dimension-mismatch";
+    case RiccatiStatus::RNotPositiveDefinite:
+      return "r-not-positive-definite";
+    case RiccatiStatus::QNotSymmetricPsd:
+      return "q-not-symmetric-psd";
+    case RiccatiStatus::FNotSymmetricPsd:
+      return "f-not-symmetric-psd";
+    case RiccatiStatus::NegativeHorizon:
+      return "negative-horizon";
+    case RiccatiStatus::HamiltonianImaginaryAxis:
+      return "hamiltonian-imaginary-axis";
+    case RiccatiStatus::NoStabilizingSolution:
+      return "no-stabilizing-solution";
+    case RiccatiStatus::SingularTerminalDifference:
+      return "singular-terminal-difference";
+    case RiccatiStatus::ExponentialOverflow:
+      return "exponential-overflow";
+    case RiccatiStatus::NotConverged:
+      return "not-converged";
+    case RiccatiStatus::IntegratorFailure:
+      return "integrator-failure";
+    case RiccatiStatus::LossOfSymmetry:
+      return "loss-of-symmetry";
+    case RiccatiStatus::LossOfDefiniteness:
+      return "loss-of-definiteness";
+    case RiccatiStatus::InaccurateResult:
+      return "inaccurate-result";
+    case RiccatiStatus::SingularLyapunovOperator:
+      return "singular-lyapunov-operator";
+    case RiccatiStatus::NonFiniteIntermediate:
+      return "non-finite-intermediate";
   }
   return "unknown";
 }
@@ -72,13 +91,11 @@ bool all_finite(const Mat& X) {
   return X.allFinite();
 }
 
-
 constexpr double kInputSymmetryTolerance = 1e3 * std::numeric_limits<double>::epsilon();
 constexpr double kResultSymmetryTolerance = 1e-8;
 // PSD check: min eigenvalue >= -tol * max(1, ||X||); 1e-10 leaves room for
 // rounding in symmetrised products at the sizes used (n <= 48).
 constexpr double kPsdTolerance = 1e-10;
-
 
 template <int N>
 bool fail_validation(RiccatiResult<N>& r, RiccatiStatus s, std::string message) {
@@ -118,12 +135,12 @@ template <int N, int M>
 bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiResult<N>& r) {
   auto fail = [&r](RiccatiStatus s, std::string msg) { return fail_validation(r, s, std::move(msg)); };
   const auto n = p.A.rows();
-  if (p.A.cols() != n || p.B.rows() != n || p.Q.rows() != n || p.Q.cols() != n || p.F.rows() != n ||
-      p.F.cols() != n || p.R.rows() != p.B.cols() || p.R.cols() != p.B.cols() || n == 0 || p.B.cols() == 0) {
+  if (p.A.cols() != n || p.B.rows() != n || p.Q.rows() != n || p.Q.cols() != n || p.F.rows() != n || p.F.cols() != n ||
+      p.R.rows() != p.B.cols() || p.R.cols() != p.B.cols() || n == 0 || p.B.cols() == 0) {
     std::ostringstream os;
-    os << "dimension mismatch: A is " << p.A.rows() << "x" << p.A.cols() << ", B " << p.B.rows() << "x"
-       << p.B.cols() << ", Q " << p.Q.rows() << "x" << p.Q.cols() << ", R " << p.R.rows() << "x" << p.R.cols()
-       << ", F " << p.F.rows() << "x" << p.F.cols() << " (need A, Q, F n x n, B n x m, R m x m, n, m >= 1)";
+    os << "dimension mismatch: A is " << p.A.rows() << "x" << p.A.cols() << ", B " << p.B.rows() << "x" << p.B.cols()
+       << ", Q " << p.Q.rows() << "x" << p.Q.cols() << ", R " << p.R.rows() << "x" << p.R.cols() << ", F " << p.F.rows()
+       << "x" << p.F.cols() << " (need A, Q, F n x n, B n x m, R m x m, n, m >= 1)";
     return fail(RiccatiStatus::DimensionMismatch, os.str());
   }
   if (!validate_horizon(horizon_s, r)) return false;
@@ -149,8 +166,7 @@ bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiRe
       return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + format_number(lmin));
     return true;
   };
-  return check_psd(p.Q, "Q", RiccatiStatus::QNotSymmetricPsd) &&
-         check_psd(p.F, "F", RiccatiStatus::FNotSymmetricPsd);
+  return check_psd(p.Q, "Q", RiccatiStatus::QNotSymmetricPsd) && check_psd(p.F, "F", RiccatiStatus::FNotSymmetricPsd);
 }
 
 template bool validate_problem(const DynamicProblem&, double, RiccatiResult<Eigen::Dynamic>&);

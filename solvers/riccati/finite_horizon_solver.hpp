@@ -36,23 +36,23 @@ struct RiccatiProblem {
 
 enum class RiccatiStatus {
   Success,
-  NonFiniteInput,          ///< NaN/Inf in A, B, Q, R, F or the horizon
-  DimensionMismatch,       ///< shapes of A, B, Q, R, F disagree
+  NonFiniteInput,     ///< NaN/Inf in A, B, Q, R, F or the horizon
+  DimensionMismatch,  ///< shapes of A, B, Q, R, F disagree
   RNotPositiveDefinite,
   QNotSymmetricPsd,
   FNotSymmetricPsd,
   NegativeHorizon,
-  HamiltonianImaginaryAxis,  ///< eigenvalue of the Hamiltonian within tolerance of the imaginary axis
-  NoStabilizingSolution,     ///< CARE root does not exist / basis U11 singular
-  SingularTerminalDifference,///< F - K_ss singular (closed form)
-  ExponentialOverflow,       ///< exp(.) overflowed or grew past what double can resolve
-  NotConverged,              ///< iteration (Newton) or integrator did not converge
-  IntegratorFailure,         ///< backward integration failed (message carries the integrator's)
-  LossOfSymmetry,            ///< result not symmetric to tolerance
-  LossOfDefiniteness,        ///< result not positive semidefinite to tolerance
-  InaccurateResult,          ///< own accuracy signal (residual, error estimate) too large
-  SingularLyapunovOperator,  ///< A X + X A^T + C = 0 has no unique solution (lambda_i + lambda_j ~ 0)
-  NonFiniteIntermediate,     ///< a matrix formed from finite input (S = B R^-1 B^T, the Hamiltonian, Acl) overflowed
+  HamiltonianImaginaryAxis,    ///< eigenvalue of the Hamiltonian within tolerance of the imaginary axis
+  NoStabilizingSolution,       ///< CARE root does not exist / basis U11 singular
+  SingularTerminalDifference,  ///< F - K_ss singular (closed form)
+  ExponentialOverflow,         ///< exp(.) overflowed or grew past what double can resolve
+  NotConverged,                ///< iteration (Newton) or integrator did not converge
+  IntegratorFailure,           ///< backward integration failed (message carries the integrator's)
+  LossOfSymmetry,              ///< result not symmetric to tolerance
+  LossOfDefiniteness,          ///< result not positive semidefinite to tolerance
+  InaccurateResult,            ///< own accuracy signal (residual, error estimate) too large
+  SingularLyapunovOperator,    ///< A X + X A^T + C = 0 has no unique solution (lambda_i + lambda_j ~ 0)
+  NonFiniteIntermediate,       ///< a matrix formed from finite input (S = B R^-1 B^T, the Hamiltonian, Acl) overflowed
 };
 
 [[nodiscard]] std::string_view to_string(RiccatiStatus status);
@@ -61,14 +61,14 @@ enum class RiccatiStatus {
 struct RiccatiDiagnostics {
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< DRE (or CARE) residual, relative
   double care_relative_residual = std::numeric_limits<double>::quiet_NaN();
-  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();          ///< conditioning of the inverted basis
+  double rcond_u11 = std::numeric_limits<double>::quiet_NaN();  ///< conditioning of the inverted basis
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
-  double exponential_norm = std::numeric_limits<double>::quiet_NaN();   ///< ||exp(.)|| growth signal
-  double error_estimate = std::numeric_limits<double>::quiet_NaN();     ///< integrators' own estimate
-  int iterations = 0;       ///< Newton iterations, sub-intervals, or integrator steps
-  long rhs_evaluations = 0; ///< backward-integration solvers
+  double exponential_norm = std::numeric_limits<double>::quiet_NaN();  ///< ||exp(.)|| growth signal
+  double error_estimate = std::numeric_limits<double>::quiet_NaN();    ///< integrators' own estimate
+  int iterations = 0;        ///< Newton iterations, sub-intervals, or integrator steps
+  long rhs_evaluations = 0;  ///< backward-integration solvers
   bool warm_started = false;
-  bool fell_back = false;   ///< warm start / Newton fell back to the cold Schur path
+  bool fell_back = false;  ///< warm start / Newton fell back to the cold Schur path
 };
 
 template <int N>
@@ -120,7 +120,7 @@ struct RiccatiSolverOptions {
   double relative_tolerance = 1e-11;
   double absolute_tolerance = 1e-13;
   // state-transition-stepped
-  double subinterval_s = 0.0;          ///< 0 = chosen from the Hamiltonian's spectrum
+  double subinterval_s = 0.0;  ///< 0 = chosen from the Hamiltonian's spectrum
   /// state-transition-stepped: work limit per solve (sub-intervals, each a
   /// 2n x 2n product and an n x n LU); a horizon that needs more is
   /// NotConverged (too much work) instead of running on.

@@ -1,18 +1,17 @@
 // Bartels–Stewart Lyapunov solver (see lyapunov.hpp).
 #include "solvers/riccati/lyapunov.hpp"
-#include "solvers/common/format.hpp"
 
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <sstream>
 
+#include "solvers/common/format.hpp"
 #include "solvers/riccati/lapack.hpp"
 
 namespace qsddre::riccati {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 double min_eigenvalue_pair_sum(const Eigen::VectorXd& wr, const Eigen::VectorXd& wi) {
   double smallest = std::numeric_limits<double>::infinity();
@@ -54,14 +53,13 @@ LyapunovReport LyapunovSolver::factorize(const Eigen::Ref<const Matrix>& A) {
          bwork_.data(), &info, 1, 1);
   if (info != 0) {
     report.status = RiccatiStatus::NotConverged;
-    report.message = "real Schur decomposition of the Lyapunov matrix failed (dgees info = " +
-                     std::to_string(info) + ")";
+    report.message =
+        "real Schur decomposition of the Lyapunov matrix failed (dgees info = " + std::to_string(info) + ")";
   }
   return report;
 }
 
-LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Matrix>& C_schur,
-                                                       Eigen::Ref<Matrix> Y) {
+LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Matrix>& C_schur, Eigen::Ref<Matrix> Y) {
   LyapunovReport report;
   Y = -C_schur;
   const int n = static_cast<int>(n_);
@@ -112,8 +110,8 @@ LyapunovReport LyapunovSolver::solve(const Eigen::Ref<const Matrix>& A, const Ei
   report = solve_factored(C, X);
   if (report.ok() && check == ResidualCheck::Compute) {
     const Matrix residual = A * X + X * A.transpose() + C;
-    report.relative_residual = residual.norm() / std::max(2.0 * A.norm() * X.norm() + C.norm(),
-                                                          std::numeric_limits<double>::min());
+    report.relative_residual =
+        residual.norm() / std::max(2.0 * A.norm() * X.norm() + C.norm(), std::numeric_limits<double>::min());
   }
   return report;
 }

@@ -16,8 +16,8 @@ namespace qsddre::riccati {
 
 struct LyapunovReport {
   RiccatiStatus status = RiccatiStatus::Success;
-  std::string message;                 ///< empty on success
-  double scale = 1.0;                  ///< dtrsyl's overflow guard (1 unless X would overflow)
+  std::string message;  ///< empty on success
+  double scale = 1.0;   ///< dtrsyl's overflow guard (1 unless X would overflow)
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< only if requested
   [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
 };
@@ -32,8 +32,8 @@ class LyapunovSolver {
   void resize(Eigen::Index n);
 
   /// Solves A X + X A^T + C = 0. C symmetric gives X symmetric (symmetrised).
-  LyapunovReport solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& C,
-                       Eigen::Ref<Matrix> X, ResidualCheck check = ResidualCheck::Skip);
+  LyapunovReport solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& C, Eigen::Ref<Matrix> X,
+                       ResidualCheck check = ResidualCheck::Skip);
 
   /// Step 1 alone: A = V T V^T. False if dgees fails (message in report).
   LyapunovReport factorize(const Eigen::Ref<const Matrix>& A);

@@ -28,11 +28,10 @@ struct ExponentialReport {
 /// that a product of two such exponentials still fits in a double).
 template <int N>
 ExponentialReport matrix_exponential(const Eigen::Matrix<double, N, N>& M, double t_s,
-                                     Eigen::Matrix<double, N, N>& result,
-                                     double max_norm = 1.3407807929942596e154);
+                                     Eigen::Matrix<double, N, N>& result, double max_norm = 1.3407807929942596e154);
 
-extern template ExponentialReport matrix_exponential<Eigen::Dynamic>(const Eigen::MatrixXd&, double,
-                                                                     Eigen::MatrixXd&, double);
+extern template ExponentialReport matrix_exponential<Eigen::Dynamic>(const Eigen::MatrixXd&, double, Eigen::MatrixXd&,
+                                                                     double);
 extern template ExponentialReport matrix_exponential<6>(const Eigen::Matrix<double, 6, 6>&, double,
                                                         Eigen::Matrix<double, 6, 6>&, double);
 extern template ExponentialReport matrix_exponential<12>(const Eigen::Matrix<double, 12, 12>&, double,

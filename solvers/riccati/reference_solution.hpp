@@ -29,7 +29,7 @@ struct ReferenceSolution {
   double sub_interval_s = 0.0;   ///< h
   double converged_at_s = -1.0;  ///< tau from which K was a fixed point (-1: never)
   bool ok = false;
-  std::string message;           ///< why not ok
+  std::string message;  ///< why not ok
 };
 
 /// K(horizon_s) of the DRE for the frozen problem, in long double.

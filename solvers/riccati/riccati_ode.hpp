@@ -16,7 +16,9 @@
 namespace qsddre::riccati {
 
 /// Number of entries of the packed upper triangle of an n x n matrix.
-[[nodiscard]] constexpr Eigen::Index packed_size(Eigen::Index n) { return n * (n + 1) / 2; }
+[[nodiscard]] constexpr Eigen::Index packed_size(Eigen::Index n) {
+  return n * (n + 1) / 2;
+}
 
 template <int N>
 class RiccatiOde final : public ode::OdeSystem {

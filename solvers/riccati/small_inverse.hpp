@@ -20,7 +20,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>

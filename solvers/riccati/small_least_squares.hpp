@@ -14,7 +14,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/QR>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,11 +1,10 @@
 // Davison–Maki, one-shot and stepped; see state_transition_solver.hpp.
 #include "solvers/riccati/state_transition_solver.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace qsddre::riccati {
 namespace {

@@ -23,7 +23,8 @@ template <class A, class B>
   Eigen::IOFormat fmt(Eigen::FullPrecision);
   std::ostringstream os;
   os << "relative error " << error << " > " << relative_tolerance << "\nactual:\n"
-     << actual.format(fmt) << "\nexpected:\n" << expected.format(fmt) << "\ndifference:\n"
+     << actual.format(fmt) << "\nexpected:\n"
+     << expected.format(fmt) << "\ndifference:\n"
      << (actual - expected).format(fmt);
   return ::testing::AssertionFailure() << os.str();
 }

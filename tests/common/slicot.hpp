@@ -9,14 +9,13 @@
 
 extern "C" {
 void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal, const char* sort, const int* n,
-             double* a, const int* lda, double* g, const int* ldg, double* q, const int* ldq, double* rcond,
-             double* wr, double* wi, double* s, const int* lds, double* u, const int* ldu, int* iwork,
-             double* dwork, const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
-             std::size_t, std::size_t);
+             double* a, const int* lda, double* g, const int* ldg, double* q, const int* ldq, double* rcond, double* wr,
+             double* wi, double* s, const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
+             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t);
 void sb03md_(const char* dico, const char* job, const char* fact, const char* trana, const int* n, double* a,
              const int* lda, double* u, const int* ldu, double* c, const int* ldc, double* scale, double* sep,
-             double* ferr, double* wr, double* wi, int* iwork, double* dwork, const int* ldwork, int* info,
-             std::size_t, std::size_t, std::size_t, std::size_t);
+             double* ferr, double* wr, double* wi, int* iwork, double* dwork, const int* ldwork, int* info, std::size_t,
+             std::size_t, std::size_t, std::size_t);
 }
 
 namespace qsddre::testing {
@@ -31,8 +30,17 @@ struct SlicotResult {
 /// Reusable SB02MD workspace, so a benchmark loop times the solve, not allocation.
 struct SlicotCareWorkspace {
   explicit SlicotCareWorkspace(int n)
-      : n(n), a(n, n), g(n, n), q(n, n), s(2 * n, 2 * n), u(2 * n, 2 * n), wr(2 * n), wi(2 * n), iwork(2 * n),
-        dwork(static_cast<std::size_t>(std::max(2, 6 * n) * 4)), bwork(2 * n) {}
+      : n(n),
+        a(n, n),
+        g(n, n),
+        q(n, n),
+        s(2 * n, 2 * n),
+        u(2 * n, 2 * n),
+        wr(2 * n),
+        wi(2 * n),
+        iwork(2 * n),
+        dwork(static_cast<std::size_t>(std::max(2, 6 * n) * 4)),
+        bwork(2 * n) {}
   int n;
   Eigen::MatrixXd a, g, q, s, u;
   std::vector<double> wr, wi;
@@ -41,8 +49,7 @@ struct SlicotCareWorkspace {
   std::vector<int> bwork;
 
   /// A^T X + X A - X G X + Q = 0; X returned in q. stable: 'S' (stabilising) or 'U'.
-  int solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G, const Eigen::MatrixXd& Q, bool stable,
-            double& rcond) {
+  int solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G, const Eigen::MatrixXd& Q, bool stable, double& rcond) {
     a = A;
     g = G;
     q = Q;
@@ -50,8 +57,8 @@ struct SlicotCareWorkspace {
     const int ldwork = static_cast<int>(dwork.size());
     int info = 0;
     sb02md_("C", "D", "U", "N", stable ? "S" : "U", &n, a.data(), &n, g.data(), &n, q.data(), &n, &rcond, wr.data(),
-            wi.data(), s.data(), &n2, u.data(), &n2, iwork.data(), dwork.data(), &ldwork, bwork.data(), &info, 1, 1,
-            1, 1, 1);
+            wi.data(), s.data(), &n2, u.data(), &n2, iwork.data(), dwork.data(), &ldwork, bwork.data(), &info, 1, 1, 1,
+            1, 1);
     return info;
   }
 };
@@ -68,7 +75,13 @@ inline SlicotResult slicot_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
 /// Reusable SB03MD workspace: A X + X A^T + C = 0 (TRANA = 'T': op(A) = A^T).
 struct SlicotLyapunovWorkspace {
   explicit SlicotLyapunovWorkspace(int n)
-      : n(n), a(n, n), u(n, n), c(n, n), wr(n), wi(n), iwork(n * n + 1),
+      : n(n),
+        a(n, n),
+        u(n, n),
+        c(n, n),
+        wr(n),
+        wi(n),
+        iwork(n * n + 1),
         dwork(static_cast<std::size_t>(std::max(4 * n * n + 8 * n, 16))) {}
   int n;
   Eigen::MatrixXd a, u, c;

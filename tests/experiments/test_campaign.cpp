@@ -24,7 +24,9 @@ Campaign standard(long runs, double tf_s = 0.0) {
 // n samples: a mean of a quantity with standard deviation sd has standard
 // error sd / sqrt(n); 5 standard errors fail a correct sampler with
 // probability < 1e-6 (and the seed is fixed, so the test is deterministic).
-double five_standard_errors(double sd) { return 5.0 * sd / std::sqrt(static_cast<double>(kSamples)); }
+double five_standard_errors(double sd) {
+  return 5.0 * sd / std::sqrt(static_cast<double>(kSamples));
+}
 
 TEST(CampaignSampling, AttitudeIsUniformOnSO3) {
   const Campaign c = standard(kSamples);

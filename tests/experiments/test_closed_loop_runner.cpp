@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "experiments/core/closed_loop_runner.hpp"
@@ -277,8 +277,8 @@ TEST_P(NormDriftTest, SpinningHoverNormDriftWithAndWithoutRenormalisation) {
   ::testing::Test::RecordProperty("norm_drift_without_renormalisation", std::to_string(drift[0]));
   ::testing::Test::RecordProperty("norm_drift_with_renormalisation", std::to_string(drift[1]));
   std::ostringstream os;
-  os << GetParam().integrator << " at " << GetParam().control_rate_hz << " Hz: max | |q| - 1 | over 1000 s = "
-     << drift[0] << " without, " << drift[1] << " with renormalisation";
+  os << GetParam().integrator << " at " << GetParam().control_rate_hz
+     << " Hz: max | |q| - 1 | over 1000 s = " << drift[0] << " without, " << drift[1] << " with renormalisation";
   std::cout << os.str() << "\n";
   // Renormalised every step: only the round-off of q / |q| plus one interval's drift remains.
   EXPECT_LT(drift[1], 1e-12) << os.str();

@@ -79,8 +79,9 @@ TEST(FaultInjectionSolver, FailsExactlyTheScheduledCallsAndPassesTheOthersThroug
   EXPECT_EQ(faulty.counters().failures, 4);
   using Faulty = FaultInjectionSolver<6, 3>;
   EXPECT_THROW(Faulty(nullptr, schedule), std::invalid_argument);
-  EXPECT_THROW(Faulty(registry.create("lyapunov-negative"), FaultSchedule::range(0, 1, riccati::RiccatiStatus::Success)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      Faulty(registry.create("lyapunov-negative"), FaultSchedule::range(0, 1, riccati::RiccatiStatus::Success)),
+      std::invalid_argument);
 }
 
 // The command depends on t only through K(tf - t) (no pitch override), so at
@@ -113,8 +114,9 @@ TEST(SddreFailurePolicy, HoldsTheLastGoodGainAndCountsEachFailure) {
   EXPECT_EQ(counters.orientation_failures, 2);
   EXPECT_EQ(counters.longest_failure_streak, 2);
   EXPECT_EQ(counters.translation_failure_streak, 0);  // step 5 succeeded
-  EXPECT_NE(static_cast<const control::SddreController&>(*faulty).last_failure_message().find("injected fault at call 4"),
-            std::string::npos);
+  EXPECT_NE(
+      static_cast<const control::SddreController&>(*faulty).last_failure_message().find("injected fault at call 4"),
+      std::string::npos);
   EXPECT_TRUE(faulty->solver_failure_limit_message().empty());  // default: no limit
 }
 

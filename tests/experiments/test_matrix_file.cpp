@@ -1,12 +1,12 @@
 // The plain-text matrix reader: numpy.savetxt / Octave save -ascii output,
 // comments, and every kind of malformed input named by file and line.
-#include "experiments/core/matrix_file.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include "experiments/core/matrix_file.hpp"
 
 namespace qsddre::experiments {
 namespace {

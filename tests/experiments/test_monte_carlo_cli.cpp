@@ -123,7 +123,8 @@ TEST_F(MonteCarloCli, ShardsMergedEqualTheUnshardedRun) {
   // A missing shard is refused unless --partial, which merges what is there.
   EXPECT_EQ(run("merge --no-plots --out " + path("bad_merge") + " " + path("shard0")), 2);
   EXPECT_NE(err_.find("20 of 30 runs missing, the first case 1 with controller sddre/lyapunov-negative"),
-            std::string::npos) << err_;
+            std::string::npos)
+      << err_;
   EXPECT_FALSE(fs::exists(dir_ / "bad_merge"));
   ASSERT_EQ(run("merge --partial --no-plots --out " + path("partial") + " " + path("shard0")), 0) << err_;
   EXPECT_NE(err_.find("warning: 20 of 30 runs missing"), std::string::npos) << err_;
@@ -134,7 +135,7 @@ TEST_F(MonteCarloCli, ResumeAfterAKilledRunEqualsTheFullRun) {
   const std::string full = file("full", "runs.csv");
   std::size_t cut = 0;
   for (int i = 0; i < 11; ++i) cut = full.find('\n', cut) + 1;  // header + 10 runs
-  cut += 7;                                                      // and part of the 11th: killed mid-write
+  cut += 7;                                                     // and part of the 11th: killed mid-write
   fs::create_directories(dir_ / "resumed");
   std::ofstream(dir_ / "resumed" / "runs.csv", std::ios::binary) << full.substr(0, cut);
   std::ofstream(dir_ / "resumed" / "campaign.json", std::ios::binary) << file("full", "campaign.json");
@@ -170,7 +171,11 @@ TEST_F(MonteCarloCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
       {"zero_runs", [](nlohmann::json& j) { j["runs"] = 0; }, "/runs: must be in [1, "},
       {"attitude", [](nlohmann::json& j) { j["initial_state"]["attitude"] = "upside-down"; },
        "/initial_state/attitude: unknown attitude distribution \"upside-down\""},
-      {"gust_range", [](nlohmann::json& j) { j["wind_gust"]["duration_s"] = {2.0, 1.0}; }, "/wind_gust/duration_s/1"},
+      {"gust_range",
+       [](nlohmann::json& j) {
+         j["wind_gust"]["duration_s"] = {2.0, 1.0};
+       },
+       "/wind_gust/duration_s/1"},
       {"missing", [](nlohmann::json& j) { j.erase("measurement_noise"); }, "/measurement_noise: missing key"},
       {"scenario_key", [](nlohmann::json& j) { j["scenario"] = "no_such.json"; }, "/scenario: scenario file"},
   };
@@ -188,8 +193,12 @@ TEST_F(MonteCarloCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   for (const auto& [arguments, named] : std::vector<std::pair<std::string, std::string>>{
            {"--controller lqr", "--controller: unknown controller \"lqr\""},
            {"--controller sddre/no-such-solver", "unknown riccati solver \"no-such-solver\""},
-           {"--shard 2/2", "--shard"}, {"--shard 1", "--shard"}, {"--threads 0", "--threads"},
-           {"--replay 6", "--replay: case 6 is outside [0, 6)"}, {"--runs -3", "--runs"}, {"--no-such-flag", "no-such-flag"}}) {
+           {"--shard 2/2", "--shard"},
+           {"--shard 1", "--shard"},
+           {"--threads 0", "--threads"},
+           {"--replay 6", "--replay: case 6 is outside [0, 6)"},
+           {"--runs -3", "--runs"},
+           {"--no-such-flag", "no-such-flag"}}) {
     SCOPED_TRACE(arguments);
     EXPECT_EQ(run(kCampaign + " " + arguments + " --out " + path("out_flags")), 2) << err_;
     EXPECT_NE(err_.find(named), std::string::npos) << err_;

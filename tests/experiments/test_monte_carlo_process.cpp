@@ -35,7 +35,7 @@ using Clock = std::chrono::steady_clock;
 /// fraction of a second and the campaign takes many times longer than the
 /// 2 ms poll that catches them.
 std::vector<std::string> campaign_arguments(long runs) {
-  return {"--runs", std::to_string(runs), "--tf", "2", "--no-plots", "--threads", "2",
+  return {"--runs",       std::to_string(runs),     "--tf", "2", "--no-plots", "--threads", "2",
           "--controller", "sddre/lyapunov-negative"};
 }
 
@@ -46,7 +46,9 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-long complete_lines(const std::string& text) { return static_cast<long>(std::count(text.begin(), text.end(), '\n')); }
+long complete_lines(const std::string& text) {
+  return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
 
 /// Starts monte_carlo with `arguments`; stdout to stdout_file; stderr to the
 /// descriptor stderr_fd (closed in the parent by the caller) or, when it is
@@ -175,7 +177,9 @@ struct Report {
   long left_s = -1;  ///< -1: "--" (no rate yet)
 };
 
-std::string minutes_seconds(long s) { return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s"; }
+std::string minutes_seconds(long s) {
+  return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
+}
 
 /// Parses a report; false if `text` is not exactly one (the numbers read
 /// back are formatted again and must give the same text). No std::regex:
@@ -196,7 +200,7 @@ bool parse_report(const std::string& text, Report& r) {
 /// A bar draw: "[" filled '#', empty '.', "] " stats, spaces.
 struct Bar {
   std::size_t filled = 0, empty = 0;
-  std::string stats;  ///< without the trailing spaces
+  std::string stats;        ///< without the trailing spaces
   std::size_t visible = 0;  ///< length without the trailing spaces
 };
 
@@ -337,8 +341,10 @@ TEST_F(MonteCarloProcess, ProgressOnAPipeIsALineEveryIntervalAndAFinalOne) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     Report r;
-    if (line.rfind("monte_carlo: ", 0) == 0 && parse_report(line.substr(13), r)) reports.push_back(r);
-    else EXPECT_EQ(line.find(" runs/s"), std::string::npos) << "a malformed progress line: " << line;
+    if (line.rfind("monte_carlo: ", 0) == 0 && parse_report(line.substr(13), r))
+      reports.push_back(r);
+    else
+      EXPECT_EQ(line.find(" runs/s"), std::string::npos) << "a malformed progress line: " << line;
   }
   ASSERT_GE(reports.size(), 2u) << text;  // at least one line on the way and the final one
   // Lines come at most once per interval (the reporter checks every 0.25 s).

@@ -26,7 +26,8 @@ TEST(Table, MarkdownAndCsv) {
 
 TEST(OutputFiles, AtomicWriteReplacesAndLeavesNoTemporary) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("qsddre_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("qsddre_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::remove_all(dir);
   qe::write_file_atomically(dir / "sub" / "a.txt", "first");
   qe::write_file_atomically(dir / "sub" / "a.txt", "second");

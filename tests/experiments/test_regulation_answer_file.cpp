@@ -50,9 +50,9 @@ TEST_P(RegulationAnswerFile, MatchesTheStoredTimeSeries) {
   ASSERT_EQ(f.status, qe::RunStatus::Completed) << f.message;
   const Csv expected = read_csv(data + "/expected/regulation_2s/regulation_" + GetParam() + ".csv");
   ASSERT_EQ(f.series.row_count(), expected.rows.size());
-  for (const char* column : {"t_s", "x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "p_rad_per_s",
-                             "q_rad_per_s", "r_rad_per_s", "qw", "qx", "qy", "qz", "thrust_n", "torque_x_nm",
-                             "torque_y_nm", "torque_z_nm"}) {
+  for (const char* column :
+       {"t_s", "x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "p_rad_per_s", "q_rad_per_s",
+        "r_rad_per_s", "qw", "qx", "qy", "qz", "thrust_n", "torque_x_nm", "torque_y_nm", "torque_z_nm"}) {
     const auto at = std::find(expected.header.begin(), expected.header.end(), column);
     ASSERT_NE(at, expected.header.end()) << column;
     const auto j = static_cast<std::size_t>(at - expected.header.begin());

@@ -42,8 +42,8 @@ class RiccatiSolveCli : public ::testing::Test {
 
   /// Runs the binary; returns its exit code; stdout/stderr land in out_/err_.
   int run(const std::string& arguments) {
-    const std::string command = std::string(QSDDRE_RICCATI_SOLVE) + " " + arguments + " >" + path("stdout") +
-                                " 2>" + path("stderr");
+    const std::string command =
+        std::string(QSDDRE_RICCATI_SOLVE) + " " + arguments + " >" + path("stdout") + " 2>" + path("stderr");
     const int status = std::system(command.c_str());
     out_ = read(dir_ / "stdout");
     err_ = read(dir_ / "stderr");
@@ -144,7 +144,8 @@ TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
   for (const auto& c : cases) {
     write("a.txt", std::string(c.a) + "\n");
     write("q.txt", std::string(c.q) + "\n");
-    for (const auto& [root, exact] : {std::pair{"stabilizing", c.stabilizing}, std::pair{"anti-stabilizing", c.anti_stabilizing}}) {
+    for (const auto& [root, exact] :
+         {std::pair{"stabilizing", c.stabilizing}, std::pair{"anti-stabilizing", c.anti_stabilizing}}) {
       ASSERT_EQ(run("--solver steady-state --root " + std::string(root) + " " + scalar_inputs()), 0) << err_;
       const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
       ASSERT_EQ(X.size(), 1);
@@ -163,7 +164,7 @@ TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
   const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
   ASSERT_EQ(X.rows(), 2);
   EXPECT_NEAR(X(1, 1), -2 + std::sqrt(7.0), 1e-13);  // as above: a 2x2 Hamiltonian, rounding only
-  EXPECT_EQ(X(0, 1), 0.0);                            // uncoupled groups: exactly 0
+  EXPECT_EQ(X(0, 1), 0.0);                           // uncoupled groups: exactly 0
   EXPECT_NE(err_.find("decoupled_groups: 2 (1 copied from an identical group)"), std::string::npos) << err_;
   EXPECT_NE(err_.find("newton_refinement_steps: 0"), std::string::npos) << err_;
   write("a.txt", "-2\n");

@@ -50,7 +50,9 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : 12;  // ENOMEM
 }
-void free(void* pointer) { __libc_free(pointer); }
+void free(void* pointer) {
+  __libc_free(pointer);
+}
 }
 
 namespace qsddre::experiments {
@@ -67,7 +69,7 @@ long allocations_of_run(const std::string& integrator, double final_time_s) {
   ClosedLoopRunner runner(plant, hover, options);
   Eigen::VectorXd x0 = plant.rest_state(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, -0.2, 0.3));
   x0(quadrotor::quaternion_state::kBodyRate) = 1.0;  // tumbling: every part of the RHS works
-  (void)runner.run(x0, {});  // warm-up: integrator workspaces sized on first use
+  (void)runner.run(x0, {});                          // warm-up: integrator workspaces sized on first use
   const long before = g_allocations.load();
   const RunResult result = runner.run(x0, {});
   const long count = g_allocations.load() - before;

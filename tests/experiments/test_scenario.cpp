@@ -97,8 +97,8 @@ TEST(Scenario, NegativeFinalTimeIsRejected) {
 TEST(Scenario, UnknownNamesListTheValidChoices) {
   const auto e = error_of(regulation_with("\"pd\", \"smc\"", "\"pd\", \"lqr\""));
   EXPECT_NE(e.find("/controllers/1: unknown controller \"lqr\"; valid choices:"), std::string::npos) << e;
-  const auto e2 = error_of(regulation_with("\"translation_solver\": \"lyapunov-negative\"",
-                                           "\"translation_solver\": \"magic\""));
+  const auto e2 =
+      error_of(regulation_with("\"translation_solver\": \"lyapunov-negative\"", "\"translation_solver\": \"magic\""));
   EXPECT_NE(e2.find("/sddre/translation_solver: unknown riccati solver \"magic\""), std::string::npos) << e2;
   const auto e3 = error_of(regulation_with("\"integrator\": \"rk4\"", "\"integrator\": \"euler\""));
   EXPECT_NE(e3.find("/integrator: unknown integrator \"euler\""), std::string::npos) << e3;

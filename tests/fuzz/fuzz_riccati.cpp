@@ -36,11 +36,22 @@ class ByteReader {
   /// NaN, eps); otherwise the next 8 bytes as a raw IEEE double.
   double next_double() {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    static const double kSpecials[16] = {0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300,
-                                         std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
-                                         std::numeric_limits<double>::denorm_min(), kInf, -kInf,
+    static const double kSpecials[16] = {0.0,
+                                         -0.0,
+                                         1e-300,
+                                         -1e-300,
+                                         1e300,
+                                         -1e300,
+                                         std::numeric_limits<double>::max(),
+                                         std::numeric_limits<double>::min(),
+                                         std::numeric_limits<double>::denorm_min(),
+                                         kInf,
+                                         -kInf,
                                          std::numeric_limits<double>::quiet_NaN(),
-                                         std::numeric_limits<double>::epsilon(), 1e8, -1e8, 1e-8};
+                                         std::numeric_limits<double>::epsilon(),
+                                         1e8,
+                                         -1e8,
+                                         1e-8};
     const std::uint8_t tag = byte();
     if (tag < 0x80) return (static_cast<int>(tag) - 64) / 8.0;
     if (tag < 0x90) return kSpecials[tag - 0x80];
@@ -121,8 +132,8 @@ int fuzz_riccati(const std::uint8_t* data, std::size_t size) {
     if (skipped.count(name) != 0) continue;
     const auto solver = registry.create(name, options);
     const std::string what = name + ": success status carries a finite n x n K";
-    for (const auto& [p, tau] : {std::pair{&problem, horizon_s}, std::pair{&problem, 0.5 * horizon_s},
-                                 std::pair{&shifted, horizon_s}}) {
+    for (const auto& [p, tau] :
+         {std::pair{&problem, horizon_s}, std::pair{&problem, 0.5 * horizon_s}, std::pair{&shifted, horizon_s}}) {
       const auto result = solver->solve(*p, tau);
       if (!result.ok()) {
         fuzz_require(!result.message.empty(), "a failure status carries a message");

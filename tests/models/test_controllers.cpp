@@ -48,8 +48,8 @@ TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
   target.position_m = {-2, 3, 1.5};
   Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
   for (double t_s : {0.0, 5.0, 10.0, 12.0}) {  // 12 s: after tf the horizon is clamped at 0
-    const auto command =
-        controller->compute(t_s, state_at(*controller, target.position_m, Eigen::Vector3d::Zero()), target, diagnostics);
+    const auto command = controller->compute(t_s, state_at(*controller, target.position_m, Eigen::Vector3d::Zero()),
+                                             target, diagnostics);
     // Zero error: u_t = 0 exactly, R3 = e3 exactly, so T_B = m g to the last bit.
     EXPECT_DOUBLE_EQ(command.thrust_n, options.plant.mass_kg * options.plant.gravity_m_per_s2) << "t = " << t_s;
     EXPECT_EQ(command.torque_nm, Eigen::Vector3d::Zero()) << "t = " << t_s;
@@ -62,7 +62,8 @@ TEST_P(EveryController, DiagnosticsAreFinite) {
   target.position_m = {-2, 3, 1.5};
   Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
   diagnostics.setConstant(std::nan(""));
-  const auto command = controller->compute(0.0, state_at(*controller, {0, 0, 0}, {0.1, -0.2, 0.3}), target, diagnostics);
+  const auto command =
+      controller->compute(0.0, state_at(*controller, {0, 0, 0}, {0.1, -0.2, 0.3}), target, diagnostics);
   EXPECT_TRUE(std::isfinite(command.thrust_n));
   EXPECT_TRUE(command.torque_nm.allFinite());
   // Residuals are NaN where a solver has no residual to report (documented NaN = not applicable).

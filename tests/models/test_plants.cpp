@@ -60,7 +60,8 @@ TEST_P(PlantIntegratorTest, HoverEquilibriumStaysPut) {
   const control::ControlCommand hover{parameters.hover_thrust_n(), Eigen::Vector3d::Zero()};
   QuaternionPlant quaternion_plant(parameters);
   EulerPlant euler_plant(parameters);
-  for (QuadrotorPlant* plant : {static_cast<QuadrotorPlant*>(&quaternion_plant), static_cast<QuadrotorPlant*>(&euler_plant)}) {
+  for (QuadrotorPlant* plant :
+       {static_cast<QuadrotorPlant*>(&quaternion_plant), static_cast<QuadrotorPlant*>(&euler_plant)}) {
     plant->hold_input(hover);
     const Eigen::VectorXd x0 = plant->rest_state(Eigen::Vector3d(1.0, -2.0, 3.0), Eigen::Vector3d(0.0, 0.0, 0.7));
     Eigen::VectorXd x = x0;
@@ -80,7 +81,8 @@ TEST_P(PlantIntegratorTest, FreeFallAndClimbMatchAnalyticDragSolution) {
     // A tilted, non-rotating attitude: the force F = R3 T_B - m g e3 is
     // constant, and a position rate R(q) v instead of v would show.
     const Eigen::Vector3d rpy(0.3, -0.2, 0.5);
-    const Eigen::Vector3d force_n = rotation_matrix_from_euler(rpy).col(2) * thrust_n - m * g * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d force_n =
+        rotation_matrix_from_euler(rpy).col(2) * thrust_n - m * g * Eigen::Vector3d::UnitZ();
     // v(t) = v_inf + (v0 - v_inf) e^{-d t / m}; x(t) = x0 + v_inf t + (v0 - v_inf) m/d (1 - e^{-d t/m})
     const Eigen::Vector3d v_inf = force_n / d;
     const double decay = std::exp(-d * duration_s / m);
@@ -89,13 +91,16 @@ TEST_P(PlantIntegratorTest, FreeFallAndClimbMatchAnalyticDragSolution) {
 
     QuaternionPlant quaternion_plant(parameters);
     EulerPlant euler_plant(parameters);
-    for (QuadrotorPlant* plant : {static_cast<QuadrotorPlant*>(&quaternion_plant), static_cast<QuadrotorPlant*>(&euler_plant)}) {
+    for (QuadrotorPlant* plant :
+         {static_cast<QuadrotorPlant*>(&quaternion_plant), static_cast<QuadrotorPlant*>(&euler_plant)}) {
       plant->hold_input({thrust_n, Eigen::Vector3d::Zero()});
       Eigen::VectorXd x = plant->rest_state(x0, rpy);
       x.segment<3>(plant->kind() == control::PlantKind::Quaternion ? qs::kVelocity : es::kVelocity) = v0;
       fly(*plant, *integrator, duration_s, x);
-      EXPECT_TRUE(testing::matrices_near(plant->position_m(x), x_expected, tolerance(duration_s, 1e-10))) << plant->name();
-      EXPECT_TRUE(testing::matrices_near(plant->velocity_m_per_s(x), v_expected, tolerance(duration_s, 1e-10))) << plant->name();
+      EXPECT_TRUE(testing::matrices_near(plant->position_m(x), x_expected, tolerance(duration_s, 1e-10)))
+          << plant->name();
+      EXPECT_TRUE(testing::matrices_near(plant->velocity_m_per_s(x), v_expected, tolerance(duration_s, 1e-10)))
+          << plant->name();
     }
   }
 }
@@ -148,7 +153,7 @@ TEST(PlantAgreement, QuaternionAndEulerModelsAgreeOnOpenLoopManoeuvre) {
     ASSERT_TRUE(ei->integrate(euler_plant, t, t + 1e-3, xe).ok());
     max_abs_pitch = std::max(max_abs_pitch, std::abs(xe(es::kEuler + 1)));
   }
-  ASSERT_LT(max_abs_pitch, 1.2);  // non-singular manoeuvre
+  ASSERT_LT(max_abs_pitch, 1.2);                              // non-singular manoeuvre
   EXPECT_GT((euler_plant.euler_rad(xe) - rpy0).norm(), 0.3);  // and a real one
   // Both are the same ODE in two coordinates, integrated by RK4 at 1 ms:
   // each carries ~1e-12 of discretisation error, far below the 1e-9 asked.

@@ -45,9 +45,8 @@ TEST(Quaternion, RotationMatrixIsSandwichProductBodyToWorld) {
   for (int i = 0; i < 20; ++i) {
     const Quaternion q = random_unit_quaternion(rng);
     const Eigen::Vector3d v_body(0.3, -1.2, 0.7);
-    const Quaternion sandwich =
-        quaternion_product(quaternion_product(q, Quaternion(0, v_body(0), v_body(1), v_body(2))),
-                           quaternion_conjugate(q));
+    const Quaternion sandwich = quaternion_product(
+        quaternion_product(q, Quaternion(0, v_body(0), v_body(1), v_body(2))), quaternion_conjugate(q));
     EXPECT_MATRIX_NEAR(rotation_matrix(q) * v_body, sandwich.tail<3>(), kRoundOff);
     EXPECT_MATRIX_NEAR(thrust_axis(q), rotation_matrix(q).col(2), kRoundOff);
     EXPECT_MATRIX_NEAR(rotation_matrix(q) * rotation_matrix(q).transpose(), Eigen::Matrix3d::Identity(), kRoundOff);
@@ -107,7 +106,7 @@ TEST(Quaternion, AxisAngleRoundTripAndEq1) {
     // Independent reference: Eigen's AngleAxis rotation matrix.
     EXPECT_MATRIX_NEAR(rotation_matrix(q), Eigen::AngleAxisd(theta, axis).toRotationMatrix(), kRoundOff);
     const AxisAngle back = axis_angle_from_quaternion(q);
-    EXPECT_NEAR(back.angle_rad, theta, 1e-13);  // atan2 form: accurate over [0, pi]
+    EXPECT_NEAR(back.angle_rad, theta, 1e-13);   // atan2 form: accurate over [0, pi]
     EXPECT_MATRIX_NEAR(back.axis, axis, 1e-12);  // 1/sin(theta/2) amplification, theta >= ~1e-3 here
   }
   // An angle beyond pi comes back canonical: 2 pi - theta about -axis.

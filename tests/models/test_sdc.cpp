@@ -69,8 +69,7 @@ TEST_F(SdcTest, TranslationAsPrintedErrsByExactlyTheHoverTerm) {
     const SubsystemSdc sdc = translation_sdc(parameters, s.x, options);
     const SubsystemVector f = translation_rows(quaternion_plant_derivative(parameters, s.x, s.u));
     const Eigen::Vector3d ut = translation_subsystem_input(parameters, s.x, s.u.thrust_n, options);
-    const SubsystemVector residual =
-        sdc.state_matrix * translation_subsystem_state(s.x) + sdc.input_matrix * ut - f;
+    const SubsystemVector residual = sdc.state_matrix * translation_subsystem_state(s.x) + sdc.input_matrix * ut - f;
     // The neglected term: (R(q) - I) xi1_dot in the position rows, nothing else.
     SubsystemVector neglected = SubsystemVector::Zero();
     neglected.head<3>() = (rotation_matrix(s.x.segment<4>(qs::kQuaternion)) - Eigen::Matrix3d::Identity()) *

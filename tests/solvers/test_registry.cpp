@@ -1,7 +1,7 @@
 // The name -> object registry every plug point uses.
-#include "solvers/common/registry.hpp"
-
 #include <gtest/gtest.h>
+
+#include "solvers/common/registry.hpp"
 
 namespace {
 

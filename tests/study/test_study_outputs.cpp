@@ -63,18 +63,21 @@ void expect_columns(const Csv& csv, const std::vector<std::string>& columns) {
     EXPECT_NE(std::find(csv.header.begin(), csv.header.end(), c), csv.header.end()) << "missing column " << c;
 }
 
-std::set<std::string> as_set(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
+std::set<std::string> as_set(const std::vector<std::string>& v) {
+  return {v.begin(), v.end()};
+}
 
 }  // namespace
 
 TEST(StudyOutputs, RiccatiAccuracyCoversEverySolver) {
   const fs::path out = run_quick(QSDDRE_RICCATI_ACCURACY " --no-plots", "riccati_accuracy");
   const Csv table = read_csv(out / "table.csv");
-  expect_columns(table, {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite"});
+  expect_columns(table,
+                 {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite"});
   EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<-1, -1>().names()));
-  expect_columns(read_csv(out / "summary.csv"), {"solver", "problem", "max_accurate_horizon_s", "first_failure",
-                                                 "first_failure_horizon_s", "predicted_breakdown_horizon_s",
-                                                 "predicted_mechanism", "prediction_brackets"});
+  expect_columns(read_csv(out / "summary.csv"),
+                 {"solver", "problem", "max_accurate_horizon_s", "first_failure", "first_failure_horizon_s",
+                  "predicted_breakdown_horizon_s", "predicted_mechanism", "prediction_brackets"});
   // problems.csv: descriptions may hold quoted commas, so only its header is checked.
   std::ifstream problems(out / "problems.csv");
   std::string header;
@@ -127,9 +130,9 @@ TEST(StudyOutputs, IntegratorStudyShowsRk4FourthOrder) {
 TEST(StudyOutputs, ClosedLoopMatrixCoversEverySolverAndIntegrator) {
   const fs::path out = run_quick(QSDDRE_CLOSED_LOOP_MATRIX, "closed_loop_matrix");
   const Csv table = read_csv(out / "table.csv");
-  expect_columns(table, {"scenario", "solver", "integrator", "position_error_mm", "energy",
-                         "max_orientation_gain_difference", "solver_failures", "solver_fallbacks",
-                         "wall_time_per_simulated_s"});
+  expect_columns(table,
+                 {"scenario", "solver", "integrator", "position_error_mm", "energy", "max_orientation_gain_difference",
+                  "solver_failures", "solver_fallbacks", "wall_time_per_simulated_s"});
   EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<6, 3>().names()));
   EXPECT_EQ(table.column("integrator"), as_set(qsddre::ode::integrator_registry().names()));
   EXPECT_EQ(table.column("scenario"), (std::set<std::string>{"cobra", "regulation"}));

@@ -64,7 +64,8 @@ TEST_P(CvodeMethods, IntegratesTheOscillatorBackwardInTime) {
   const Eigen::Vector2d exact = testing::oscillator_solution(0.0);
   // The oscillator does not damp errors: the global error is at most the sum
   // of the local ones, one weighted tolerance (amplitude 2) per step.
-  EXPECT_LE((x - exact).cwiseAbs().maxCoeff(), result.stats.steps * (2 * options.relative_tolerance + options.absolute_tolerance));
+  EXPECT_LE((x - exact).cwiseAbs().maxCoeff(),
+            result.stats.steps * (2 * options.relative_tolerance + options.absolute_tolerance));
 }
 
 TEST_P(CvodeMethods, ReusesItsMemoryAcrossCallsAndLandsOnT1) {
@@ -95,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods, ::testing::Values(CvodeMetho
 TEST(Cvode, ReportsANonFiniteRightHandSide) {
   CvodeIntegrator cvode(cvode_options(CvodeMethod::Bdf, 1e-8));
   // The right-hand side is NaN past t = 0.5 (a model leaving its domain).
-  const testing::LambdaSystem system(1, [](double t, const auto&, auto dxdt) { dxdt(0) = t < 0.5 ? 1.0 : std::nan(""); });
+  const testing::LambdaSystem system(1,
+                                     [](double t, const auto&, auto dxdt) { dxdt(0) = t < 0.5 ? 1.0 : std::nan(""); });
   Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
   const auto result = cvode.integrate(system, 0.0, 1.0, x);
   EXPECT_EQ(result.status, IntegratorStatus::NonFiniteState);

@@ -28,17 +28,19 @@ class LambdaSystem final : public OdeSystem {
 /// x1' = x2, x2' = x3, x3' = x4, x4' = 0: x1 = t^3 for x(0) = (0, 0, 0, 6).
 /// The matrix is nilpotent of order 4, so one RK4 step is exp(hA) exactly.
 inline LambdaSystem cubic_chain() {
-  return LambdaSystem(4, [](double, const auto& x, auto dxdt) {
-    dxdt << x(1), x(2), x(3), 0.0;
-  });
+  return LambdaSystem(4, [](double, const auto& x, auto dxdt) { dxdt << x(1), x(2), x(3), 0.0; });
 }
-inline Eigen::Vector4d cubic_chain_solution(double t) { return {t * t * t, 3 * t * t, 6 * t, 6.0}; }
+inline Eigen::Vector4d cubic_chain_solution(double t) {
+  return {t * t * t, 3 * t * t, 6 * t, 6.0};
+}
 
 /// Harmonic oscillator x'' = -omega^2 x, omega = 2: x = (cos 2t, -2 sin 2t).
 inline LambdaSystem oscillator() {
   return LambdaSystem(2, [](double, const auto& x, auto dxdt) { dxdt << x(1), -4.0 * x(0); });
 }
-inline Eigen::Vector2d oscillator_solution(double t) { return {std::cos(2 * t), -2 * std::sin(2 * t)}; }
+inline Eigen::Vector2d oscillator_solution(double t) {
+  return {std::cos(2 * t), -2 * std::sin(2 * t)};
+}
 
 /// Non-autonomous, nonlinear: y' = -2 t y^2, y(0) = 1, so y = 1 / (1 + t^2).
 inline LambdaSystem rational_decay() {

@@ -37,8 +37,8 @@ TEST(Rk4, IntegratesACubicExactly) {
 
 TEST(Rk4, SplitsIntoEqualStepsNoLongerThanTheMaximum) {
   Rk4Integrator rk4(with_step(0.3));
-  EXPECT_EQ(rk4.step_count(0.0, 1.0), 4);   // ceil(1 / 0.3)
-  EXPECT_EQ(rk4.step_count(1.0, 0.0), 4);   // backward: same count
+  EXPECT_EQ(rk4.step_count(0.0, 1.0), 4);  // ceil(1 / 0.3)
+  EXPECT_EQ(rk4.step_count(1.0, 0.0), 4);  // backward: same count
   EXPECT_EQ(rk4.step_count(0.0, 0.3), 1);
   EXPECT_EQ(rk4.step_count(0.0, 1e-12), 1);
   // A 1 ms control interval computed as (k+1)/f - k/f may exceed 1/f by ulps.

@@ -112,8 +112,8 @@ TEST(ReferenceSolution, MatchesLongDoubleRk4OnQuadrotorSubsystems) {
     // a few double roundings of the result.
     const double tolerance = std::max(4.0 * rk4_error, 1e-15);
     EXPECT_TRUE(qsddre::testing::matrices_near(ref.K, extrapolated.cast<double>(), tolerance)) << c.name;
-    std::printf("%s: reference vs long double RK4 %.3g (RK4 error estimate %.3g), %ld sub-intervals of %.3g s\n", c.name,
-                (ref.K - extrapolated.cast<double>()).norm() / ref.K.norm(), rk4_error, ref.sub_intervals,
+    std::printf("%s: reference vs long double RK4 %.3g (RK4 error estimate %.3g), %ld sub-intervals of %.3g s\n",
+                c.name, (ref.K - extrapolated.cast<double>()).norm() / ref.K.norm(), rk4_error, ref.sub_intervals,
                 ref.sub_interval_s);
   }
 }

@@ -36,10 +36,18 @@ TEST(Care, DecoupledGroupsAreTheConnectedComponentsOfTheCouplingGraph) {
       const int i = state(rng), j = state(rng);
       const double w = weight(rng);
       switch (where(rng)) {
-        case 0: A(i, j) += w; break;
-        case 1: A(j, i) += w; break;
-        case 2: S(i, j) += 0.1 * w, S(j, i) += 0.1 * w; break;
-        default: Q(i, j) += 0.1 * w, Q(j, i) += 0.1 * w; break;
+        case 0:
+          A(i, j) += w;
+          break;
+        case 1:
+          A(j, i) += w;
+          break;
+        case 2:
+          S(i, j) += 0.1 * w, S(j, i) += 0.1 * w;
+          break;
+        default:
+          Q(i, j) += 0.1 * w, Q(j, i) += 0.1 * w;
+          break;
       }
       adjacent(i, j) = adjacent(j, i) = 1;
     }
@@ -92,8 +100,7 @@ TEST(Care, FailureInOneDecoupledGroupNamesTheGroupAndItsStates) {
   const auto report = care.solve_schur(A, S, Q, {}, X);
   EXPECT_EQ(report.status, RiccatiStatus::NoStabilizingSolution);
   EXPECT_EQ(report.decoupled_groups, 2);
-  EXPECT_NE(report.message.find("decoupled group 2 of 2 (states 1): basis U11"), std::string::npos)
-      << report.message;
+  EXPECT_NE(report.message.find("decoupled group 2 of 2 (states 1): basis U11"), std::string::npos) << report.message;
   EXPECT_MATRIX_NEAR(X, MatrixXd::Constant(3, 3, 7.0), 0.0);
   // Coupling state 1 to state 0 through Q makes it one group of 3: the same
   // failure, reported for the whole problem.

@@ -34,8 +34,8 @@ TEST(ClosedForm, NewtonWarmStartAlongTrajectoryEqualsCold) {
     auto cold = make6(name, rc::WarmStart::Off, rc::CareMethod::Newton);
     for (int step = 0; step < 500; ++step) {  // 0.5 s at 1 kHz
       const double t = 1e-3 * step;
-      const auto p = step % 2 == 0 ? qsddre::testing::orientation_along_trajectory(t)
-                                   : qsddre::testing::translation_problem();
+      const auto p =
+          step % 2 == 0 ? qsddre::testing::orientation_along_trajectory(t) : qsddre::testing::translation_problem();
       const double tau = 10.0 - t;
       const auto rw = warm->solve(p, std::min(tau, 1.0));
       const auto rcold = cold->solve(p, std::min(tau, 1.0));
@@ -62,8 +62,8 @@ TEST(ClosedForm, SignFunctionRouteEqualsSchurRoute) {
     auto schur = make6(name, rc::WarmStart::Off, rc::CareMethod::Schur);
     for (int step = 0; step < 300; ++step) {
       const double t = 1e-2 * step;
-      const auto p = step % 3 == 0 ? qsddre::testing::translation_problem()
-                                   : qsddre::testing::orientation_along_trajectory(t);
+      const auto p =
+          step % 3 == 0 ? qsddre::testing::translation_problem() : qsddre::testing::orientation_along_trajectory(t);
       const double tau = std::min(10.0 - t, 1.0);
       const auto r_sign = sign->solve(p, tau);
       const auto r_schur = schur->solve(p, tau);
@@ -199,8 +199,8 @@ TEST(ClosedForm, SemidefiniteOrientationWeightIsWellPosed) {
 TEST(ClosedForm, CareFailuresPropagateAsStatuses) {
   for (const char* name : {"lyapunov-negative", "lyapunov-positive", "steady-state"}) {
     auto solver = make_dynamic(name);
-    rc::DynamicProblem oscillator{MatrixXd(2, 2), MatrixXd::Zero(2, 1), MatrixXd::Zero(2, 2),
-                                  MatrixXd::Identity(1, 1), MatrixXd::Identity(2, 2)};
+    rc::DynamicProblem oscillator{MatrixXd(2, 2), MatrixXd::Zero(2, 1), MatrixXd::Zero(2, 2), MatrixXd::Identity(1, 1),
+                                  MatrixXd::Identity(2, 2)};
     oscillator.A << 0, 1, -1, 0;  // no input, no weight: Hamiltonian eigenvalues +-i
     const auto r = solver->solve(oscillator, 1.0);
     EXPECT_EQ(r.status, RiccatiStatus::HamiltonianImaginaryAxis) << name << ": " << r.message;

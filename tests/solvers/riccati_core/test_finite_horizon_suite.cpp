@@ -30,8 +30,12 @@ const std::set<std::string> kInfiniteHorizonBaselines = {"steady-state"};
 // wrong number; up to 1 s they must succeed.
 const std::set<std::string> kLongHorizonBreakdown = {"lyapunov-positive", "state-transition"};
 
-bool is_baseline(const std::string& name) { return kInfiniteHorizonBaselines.count(name) != 0; }
-bool may_break_down(const std::string& name) { return kLongHorizonBreakdown.count(name) != 0; }
+bool is_baseline(const std::string& name) {
+  return kInfiniteHorizonBaselines.count(name) != 0;
+}
+bool may_break_down(const std::string& name) {
+  return kLongHorizonBreakdown.count(name) != 0;
+}
 
 // A breakdown must be one of these statuses, with a message.
 ::testing::AssertionResult is_breakdown(const rc::RiccatiResult<Eigen::Dynamic>& r) {
@@ -132,8 +136,8 @@ TEST_P(EverySolver, TerminalConditionSymmetryDefiniteness) {
 TEST_P(EverySolver, DreResidualByFiniteDifference) {
   if (is_baseline(name())) GTEST_SKIP() << "K is constant by design";
   auto solver = make();
-  for (const auto& p : {scalar_problem(1.0, 1.0, 1.0, 1.0, 2.0),
-                        qsddre::testing::to_dynamic(qsddre::testing::translation_problem())}) {
+  for (const auto& p :
+       {scalar_problem(1.0, 1.0, 1.0, 1.0, 2.0), qsddre::testing::to_dynamic(qsddre::testing::translation_problem())}) {
     for (double tau : {0.05, 0.5, 2.0}) {
       // Fourth-order central difference, h = 1e-4. Fastest rate of K here
       // ~ 2 ||S K(0)|| = 40 /s (F = 100 Q_t): truncation h^4 40^5 / 30 ~ 3e-10
@@ -181,7 +185,7 @@ TEST_P(EverySolver, ScalarAnalyticSolution) {
       const auto res = solver->solve(p, tau);
       if (is_baseline(name())) {
         ASSERT_TRUE(res.ok()) << res.message;
-        const double k_plus = scalar_analytic(a, b, q, r, f, 1e3);  // tau -> infinity
+        const double k_plus = scalar_analytic(a, b, q, r, f, 1e3);   // tau -> infinity
         EXPECT_NEAR(res.K(0, 0), k_plus, 1e-12 * std::abs(k_plus));  // 1e-12 relative (issue 3)
         continue;
       }

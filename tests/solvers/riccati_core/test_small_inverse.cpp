@@ -155,7 +155,7 @@ TEST(SmallInverse, SolveHandlesAZeroLeadingEntryAndReportsSingular) {
   Eigen::Matrix<double, 3, 3> inverse;  // exact, by the adjugate: det A = -2
   inverse << -4.5, 7.0, -1.5, -2.0, 4.0, -1.0, 1.5, -2.0, 0.5;
   EXPECT_LE((X - inverse * B).norm(), 1e-14);  // a few roundings on O(1) entries
-  work << 1, 2, 3, 2, 4, 6, 1, 0, 1;  // row 2 = 2 row 1
+  work << 1, 2, 3, 2, 4, 6, 1, 0, 1;           // row 2 = 2 row 1
   X = B;
   EXPECT_TRUE(solve_in_place(work, X).singular);
 }

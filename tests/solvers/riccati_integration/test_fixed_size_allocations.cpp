@@ -26,8 +26,12 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -54,7 +58,8 @@ TEST(FixedSizeAllocations, RiccatiSolversDoNotAllocatePerCall) {
 // n: on a coupled problem (orientation along the trajectory) and on one split
 // into decoupled groups with copies of identical groups (translation).
 TEST(FixedSizeAllocations, CareSolverDoesNotAllocatePerCallOnceSized) {
-  for (const auto& problem : {qsddre::testing::translation_problem(), qsddre::testing::orientation_along_trajectory(0.37)}) {
+  for (const auto& problem :
+       {qsddre::testing::translation_problem(), qsddre::testing::orientation_along_trajectory(0.37)}) {
     const auto p = qsddre::testing::to_dynamic(problem);
     const Eigen::MatrixXd S = qsddre::testing::input_weight_s(p.B, p.R);
     qsddre::riccati::CareSolver care(6);

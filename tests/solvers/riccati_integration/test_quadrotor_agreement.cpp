@@ -22,11 +22,11 @@ struct Case {
 };
 
 std::vector<Case> subsystems() {
-  return {{"translation", testing::translation_problem()},
-          {"orientation_hover", testing::orientation_hover()},
-          {"orientation_tilted_spinning",
-           testing::orientation_problem(Eigen::Vector4d(0.9, 0.3, -0.2, 0.25).normalized(),
-                                        Eigen::Vector3d(0.4, -0.3, 0.8))}};
+  return {
+      {"translation", testing::translation_problem()},
+      {"orientation_hover", testing::orientation_hover()},
+      {"orientation_tilted_spinning", testing::orientation_problem(Eigen::Vector4d(0.9, 0.3, -0.2, 0.25).normalized(),
+                                                                   Eigen::Vector3d(0.4, -0.3, 0.8))}};
 }
 
 constexpr double kHorizons[] = {0.01, 0.1, 1.0, 10.0};

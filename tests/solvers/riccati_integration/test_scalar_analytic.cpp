@@ -26,7 +26,8 @@ TEST(ScalarAnalytic, ClosedFormSatisfiesTheDre) {
     EXPECT_NEAR(c.exact(0.0), c.f, 1e-13 * std::max(1.0, c.f));
     for (double tau : {0.05, 0.5, 3.0}) {
       const double h = 1e-4, k = c.exact(tau);
-      const double dk = (8 * (c.exact(tau + h) - c.exact(tau - h)) - (c.exact(tau + 2 * h) - c.exact(tau - 2 * h))) / (12 * h);
+      const double dk =
+          (8 * (c.exact(tau + h) - c.exact(tau - h)) - (c.exact(tau + 2 * h) - c.exact(tau - 2 * h))) / (12 * h);
       const double rhs = c.q + 2 * c.a * k - c.b * c.b / c.r * k * k;
       EXPECT_NEAR(dk, rhs, 1e-8 * std::max(1.0, std::abs(rhs))) << "a=" << c.a << " tau=" << tau;
     }
@@ -105,7 +106,8 @@ TEST(ScalarAnalytic, BackwardCvodeToItsTolerance) {
       const double bound = 30.0 * (options.relative_tolerance * std::abs(exact) + options.absolute_tolerance);
       EXPECT_NEAR(r.K(0, 0), exact, bound) << "a=" << c.a << " tau=" << tau;
       // Its own estimate (tight vs 10x loose) bounds the actual error.
-      EXPECT_LE(relative_error(r.K(0, 0), exact), r.diagnostics.error_estimate + 1e-14) << "a=" << c.a << " tau=" << tau;
+      EXPECT_LE(relative_error(r.K(0, 0), exact), r.diagnostics.error_estimate + 1e-14)
+          << "a=" << c.a << " tau=" << tau;
     }
   }
 }
