@@ -8,7 +8,7 @@
 #include "experiments/core/flight.hpp"
 #include "models/control/controller_registry.hpp"
 #include "models/control/sddre_controller.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qe = qsddre::experiments;
 namespace qc = qsddre::control;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "solvers/ode/integrator.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
 namespace {

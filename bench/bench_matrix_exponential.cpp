@@ -1,4 +1,4 @@
-// The fixed-size matrix exponential (solvers/riccati/matrix_exponential.cpp,
+// The fixed-size matrix exponential (solvers/riccati/exponential/matrix_exponential.cpp,
 // Higham 2005 scaling and squaring on the small fixed-size kernels) against
 // Eigen's MatrixFunctions exp() on the same inputs, in one run:
 //   matrix-exponential/<n>x<n>/<input>/ours    matrix_exponential<n>(A, 1, E)
@@ -16,8 +16,8 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/matrix_exponential.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
 namespace {

@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/riccati/lyapunov.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 #include "tests/common/slicot.hpp"
 

@@ -16,7 +16,7 @@
 // (paper Eq. 16): with --solver steady-state and no --F the tool is a plain
 // CARE solver (issue 3), and the anti-stabilising root (negative
 // semidefinite, so outside the finite-horizon solvers' PSD contract) is
-// computed by the ordered Schur method of solvers/riccati/care.hpp.
+// computed by the ordered Schur method of solvers/riccati/care/care_solver.hpp.
 // Every flag and file is checked before any solve (issue 7): a bad one names
 // the flag or the file (and its line or shape) and exits 2, writing nothing.
 #include <CLI/CLI.hpp>
@@ -31,8 +31,8 @@
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/matrix_file.hpp"
 #include "experiments/core/output_files.hpp"
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 
 #include "experiments/core/json_node.hpp"
 #include "models/control/controller_registry.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 #ifndef QSDDRE_CAMPAIGN_DIR
 #define QSDDRE_CAMPAIGN_DIR "experiments/campaigns"

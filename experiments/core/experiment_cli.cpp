@@ -9,7 +9,7 @@
 #include "experiments/core/experiment_output.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/ode/integrator.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::experiments {
 namespace {

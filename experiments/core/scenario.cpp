@@ -9,7 +9,7 @@
 #include "models/control/controller_registry.hpp"
 #include "solvers/common/format.hpp"
 #include "solvers/ode/integrator.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 #ifndef QSDDRE_SCENARIO_DIR
 #define QSDDRE_SCENARIO_DIR "experiments/scenarios"

@@ -43,7 +43,7 @@
 
 #include <string>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::experiments {
 

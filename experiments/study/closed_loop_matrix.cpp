@@ -8,7 +8,7 @@
 
 #include "experiments/core/flight.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 
 namespace qsddre::experiments {
 

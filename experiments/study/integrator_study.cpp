@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 
 namespace qsddre::experiments {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::experiments {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "experiments/study/breakdown_theory.hpp"
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 
 namespace qsddre::experiments {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The Riccati accuracy study (issue 6): every registered finite-horizon
 // solver on every problem at every horizon, against the extended-precision
-// reference (solvers/riccati/reference_solution.hpp).
+// reference (solvers/riccati/finite_horizon/reference_solution.hpp).
 
 #include <limits>
 #include <string>

@@ -12,7 +12,7 @@
 
 #include "models/quadrotor/parameters.hpp"
 #include "models/quadrotor/sdc_factorisation.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::control {
 

@@ -33,7 +33,7 @@
 
 #include "models/control/controller.hpp"
 #include "models/control/controller_options.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::control {
 

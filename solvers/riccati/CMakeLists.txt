@@ -1,15 +1,18 @@
+# Layers, bottom to top: dense/ (small fixed-size algebra, LAPACK
+# declarations), the kernels care/, lyapunov/ and exponential/, then
+# finite_horizon/ (the plug point, the solvers and their registry).
 target_sources(qsddre_solvers PRIVATE
-  backward_integration_solver.cpp
-  riccati_ode.cpp
-  state_transition_solver.cpp
-  care.cpp
-  care_sign.cpp
-  care_root_tracker.cpp
-  closed_form_solver.cpp
+  care/care_solver.cpp
+  care/care_root_tracker.cpp
+  care/sign_function_care.cpp
+  exponential/matrix_exponential.cpp
+  lyapunov/lyapunov_solver.cpp
+  finite_horizon/backward_integration_solver.cpp
+  finite_horizon/closed_form_riccati_solver.cpp
+  finite_horizon/finite_horizon_riccati_solver.cpp
+  finite_horizon/reference_solution.cpp
+  finite_horizon/riccati_ode.cpp
+  finite_horizon/state_transition_solver.cpp
+  finite_horizon/steady_state_riccati_solver.cpp
   fault_injection_solver.cpp
-  finite_horizon_solver.cpp
-  lyapunov.cpp
-  matrix_exponential.cpp
-  steady_state_solver.cpp
-  reference_solution.cpp
   solver_registry.cpp)

@@ -20,7 +20,7 @@
 #include <memory>
 #include <vector>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

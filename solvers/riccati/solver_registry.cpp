@@ -1,10 +1,10 @@
 // The Riccati solver registries. A new built-in solver is one class plus one
 // registration line in add_builtins() below.
-#include "solvers/riccati/backward_integration_solver.hpp"
-#include "solvers/riccati/closed_form_solver.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/riccati/state_transition_solver.hpp"
-#include "solvers/riccati/steady_state_solver.hpp"
+#include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
+#include "solvers/riccati/finite_horizon/closed_form_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
+#include "solvers/riccati/finite_horizon/steady_state_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 namespace {

@@ -19,7 +19,7 @@
 #include <cmath>
 #include <random>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::testing {
 

@@ -4,7 +4,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdio>
-#include <solvers/riccati/finite_horizon_solver.hpp>
+#include <solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp>
 
 namespace qr = qsddre::riccati;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "experiments/core/flight.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qe = qsddre::experiments;
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <utility>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "tests/fuzz/fuzz_entry_points.hpp"
 
 namespace qsddre::fuzz {

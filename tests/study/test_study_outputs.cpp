@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "solvers/ode/integrator.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace fs = std::filesystem;
 

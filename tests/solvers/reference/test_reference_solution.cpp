@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 #include "tests/common/eigen_matchers.hpp"
 
 namespace qr = qsddre::riccati;

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/care_sign.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/sign_function_care.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
@@ -613,7 +613,7 @@ TEST(Care, ReportsDiagnostics) {
 
 }  // namespace
 
-// ---- Sign-function method (care_sign.hpp): both roots at once -------------
+// ---- Sign-function method (sign_function_care.hpp): both roots at once -------------
 
 namespace sign_tests {
 

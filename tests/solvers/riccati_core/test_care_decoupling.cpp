@@ -1,4 +1,4 @@
-// CARE by the ordered Schur method on decoupled problems (care.hpp): the
+// CARE by the ordered Schur method on decoupled problems (care_solver.hpp): the
 // groups are the connected components of the coupling graph, the root is
 // block diagonal in them, and a failing group is named. The comparison with
 // SLICOT on shuffled block problems is in test_slicot.cpp.
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/riccati/care.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "solvers/riccati/lyapunov.hpp"
-#include "solvers/riccati/matrix_exponential.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 

@@ -18,8 +18,8 @@
 #include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/matrix_exponential.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 

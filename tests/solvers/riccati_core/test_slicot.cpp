@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/lyapunov.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 #include "tests/common/slicot.hpp"

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "solvers/riccati/small_inverse.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
 
 namespace {
 

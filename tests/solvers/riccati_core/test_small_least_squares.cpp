@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "solvers/riccati/small_least_squares.hpp"
+#include "solvers/riccati/dense/small_least_squares.hpp"
 
 namespace {
 

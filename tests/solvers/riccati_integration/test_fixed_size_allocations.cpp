@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 // default 0.1 ms, or past tau ~ 0.4 s (the transient has decayed), K passes.
 #include <gtest/gtest.h>
 
-#include "solvers/riccati/backward_integration_solver.hpp"
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 
 namespace qsddre::riccati {

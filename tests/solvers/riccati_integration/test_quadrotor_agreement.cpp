@@ -1,12 +1,12 @@
 // backward-rk4, backward-cvode, state-transition and state-transition-stepped
 // against the extended-precision reference (long double stepped Davison–Maki,
-// solvers/riccati/reference_solution.hpp) and against each other on the
+// solvers/riccati/finite_horizon/reference_solution.hpp) and against each other on the
 // quadrotor subsystems (paper Section 6, weights of Section 7.1).
 #include <gtest/gtest.h>
 
-#include "solvers/riccati/backward_integration_solver.hpp"
-#include "solvers/riccati/reference_solution.hpp"
-#include "solvers/riccati/state_transition_solver.hpp"
+#include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "solvers/riccati/backward_integration_solver.hpp"
-#include "solvers/riccati/riccati_ode.hpp"
-#include "solvers/riccati/state_transition_solver.hpp"
+#include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_ode.hpp"
+#include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
 #include "tests/solvers/riccati_integration/scalar_dre.hpp"
 
 namespace qsddre::riccati {

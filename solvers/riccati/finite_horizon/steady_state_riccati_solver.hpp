@@ -8,8 +8,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "solvers/riccati/care_root_tracker.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/care/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

@@ -32,8 +32,8 @@
 #include <string>
 
 #include "solvers/ode/integrator.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/riccati/riccati_ode.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_ode.hpp"
 
 namespace qsddre::riccati {
 

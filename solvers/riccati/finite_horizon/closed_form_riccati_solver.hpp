@@ -15,7 +15,7 @@
 // How E is found: with the sign-function CARE method (default) both roots are
 // known and E = (K_other - K_ss)^-1 exactly (D = K_other - K_ss solves
 // Acl^T D + D Acl - D S D = 0, i.e. D^-1 solves Eq. 22); the sign function
-// W gives it without an inverse, E = -+W12 / 2 (care_sign.hpp), so no Schur
+// W gives it without an inverse, E = -+W12 / 2 (sign_function_care.hpp), so no Schur
 // form of Acl and no Lyapunov solve is needed for the negative root.
 // Otherwise (Schur or Newton method) Eq. (22) is
 // solved by Bartels–Stewart. The positive root evaluates Eq. (21) in the
@@ -39,9 +39,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "solvers/riccati/care_root_tracker.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/riccati/lyapunov.hpp"
+#include "solvers/riccati/care/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 namespace qsddre::riccati {
 

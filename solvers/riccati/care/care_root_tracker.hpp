@@ -3,7 +3,7 @@
 // piece the closed-form and steady-state solvers share.
 //
 // CareMethod::SignFunction (default): both roots from one sign function of
-// the Hamiltonian (care_sign.hpp); root_gap_inverse() is then available too. When
+// the Hamiltonian (sign_function_care.hpp); root_gap_inverse() is then available too. When
 // the sign iteration fails or is inaccurate, the Schur method decides
 // (report.fell_back) and only the requested root is known.
 // CareMethod::Schur: ordered Schur method for every new problem.
@@ -17,9 +17,9 @@
 
 #include <Eigen/Core>
 
-#include "solvers/riccati/care.hpp"
-#include "solvers/riccati/care_sign.hpp"
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/sign_function_care.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 
@@ -39,7 +39,7 @@ class CareRootTracker {
   [[nodiscard]] const MatN& root() const { return root_; }
   /// (K_other - K_ss)^-1 with K_other the opposite root, i.e. E of Eq. (22),
   /// when the last successful solve found it (sign method: read off the sign
-  /// function, care_sign.hpp); otherwise nullptr.
+  /// function, sign_function_care.hpp); otherwise nullptr.
   [[nodiscard]] const MatN* root_gap_inverse() const { return have_root_gap_inverse_ ? &root_gap_inverse_ : nullptr; }
   void reset() { have_root_ = false; }
 

@@ -18,7 +18,7 @@
 //
 // one 6 x 6 inverse for both roots. Used when W12 is well conditioned and both
 // residuals reach the level of the least-squares extraction
-// (kFastExtractionResidual in care_sign.cpp); otherwise the least-squares
+// (kFastExtractionResidual in sign_function_care.cpp); otherwise the least-squares
 // extraction decides. (X+ - X-)^-1 = -W12 / 2 needs no inverse at all.
 //
 // W by Newton's iteration Z <- (c Z + Z^-1 / c) / 2 with determinant scaling
@@ -52,7 +52,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 
-#include "solvers/riccati/care.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
 
 namespace qsddre::riccati {
 

@@ -13,7 +13,7 @@
 //   those of Al-Mohy and Higham, SIAM J. Matrix Anal. Appl. 31(3):970-989,
 //   2009, Table 3.1 (m <= 13).
 // Dynamic size keeps Eigen's implementation (the blocked kernels pay off).
-#include "solvers/riccati/matrix_exponential.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,8 +21,8 @@
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "solvers/riccati/small_inverse.hpp"
-#include "solvers/riccati/small_product.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
 
 namespace qsddre::riccati {
 namespace {

@@ -1,5 +1,5 @@
-// Infinite-horizon baseline (see steady_state_solver.hpp).
-#include "solvers/riccati/steady_state_solver.hpp"
+// Infinite-horizon baseline (see steady_state_riccati_solver.hpp).
+#include "solvers/riccati/finite_horizon/steady_state_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

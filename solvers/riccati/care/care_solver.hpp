@@ -37,8 +37,8 @@
 #include <limits>
 #include <string>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
-#include "solvers/riccati/lyapunov.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 namespace qsddre::riccati {
 
@@ -71,13 +71,13 @@ struct CareOptions {
   int max_newton_iterations = 30;
   /// Schur method: a root whose relative residual exceeds
   /// max_relative_residual gets up to this many Newton steps in correction
-  /// form (care.cpp, finish_with_refinement) before it is reported
+  /// form (care_solver.cpp, finish_with_refinement) before it is reported
   /// InaccurateResult; 0 = none. Each step costs one Lyapunov solve.
   int max_refinement_steps = 3;
   /// Newton stops when ||X_{k+1} - X_k||_F <= tol ||X_{k+1}||_F (quadratic
   /// convergence: the iterate after such a step is accurate to rounding).
   double newton_step_tolerance = 1e-12;
-  /// Sign-function method (care_sign.hpp): iteration limit. Newton with
+  /// Sign-function method (sign_function_care.hpp): iteration limit. Newton with
   /// determinant scaling needs ~log2(spread of |eigenvalues|) + 3 steps.
   int max_sign_iterations = 60;
 };

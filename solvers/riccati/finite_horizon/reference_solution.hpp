@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

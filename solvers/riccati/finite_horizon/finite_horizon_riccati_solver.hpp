@@ -90,7 +90,7 @@ struct RiccatiCounters {
 
 /// How the closed-form and steady-state solvers find the CARE root(s):
 /// SignFunction: both roots from one matrix sign function of the Hamiltonian
-///   (care_sign.hpp); no warm start (it does not need one), falls back to
+///   (sign_function_care.hpp); no warm start (it does not need one), falls back to
 ///   Schur when it fails. The fastest on the quadrotor subsystems.
 /// Schur: ordered Schur form of the Hamiltonian for every new problem.
 /// Newton: Newton–Kleinman from the previous root when warm_start is On

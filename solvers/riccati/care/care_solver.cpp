@@ -1,5 +1,5 @@
-// CARE by the ordered Schur method and by Newton–Kleinman (see care.hpp).
-#include "solvers/riccati/care.hpp"
+// CARE by the ordered Schur method and by Newton–Kleinman (see care_solver.hpp).
+#include "solvers/riccati/care/care_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "solvers/common/format.hpp"
-#include "solvers/riccati/care_residual.hpp"
-#include "solvers/riccati/lapack.hpp"
+#include "solvers/riccati/care/care_residual.hpp"
+#include "solvers/riccati/dense/lapack.hpp"
 
 namespace qsddre::riccati {
 

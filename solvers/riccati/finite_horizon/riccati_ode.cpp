@@ -1,5 +1,5 @@
 // The DRE in tau on the packed upper triangle; see riccati_ode.hpp.
-#include "solvers/riccati/riccati_ode.hpp"
+#include "solvers/riccati/finite_horizon/riccati_ode.hpp"
 
 namespace qsddre::riccati {
 

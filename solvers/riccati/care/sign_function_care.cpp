@@ -1,14 +1,14 @@
-// Both CARE roots from the matrix sign function (see care_sign.hpp).
-#include "solvers/riccati/care_sign.hpp"
+// Both CARE roots from the matrix sign function (see sign_function_care.hpp).
+#include "solvers/riccati/care/sign_function_care.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "solvers/common/format.hpp"
-#include "solvers/riccati/care_residual.hpp"
-#include "solvers/riccati/small_inverse.hpp"
-#include "solvers/riccati/small_least_squares.hpp"
-#include "solvers/riccati/small_product.hpp"
+#include "solvers/riccati/care/care_residual.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_least_squares.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
 
 namespace qsddre::riccati {
 
@@ -136,7 +136,7 @@ double SignFunctionCare<N>::extract_root(double s, MatN& X) {
   return conditioning;
 }
 
-// Both roots from W11 and W12 (see care_sign.hpp); returns the Frobenius
+// Both roots from W11 and W12 (see sign_function_care.hpp); returns the Frobenius
 // rcond of W12, 0 if W12 is singular (the roots are then unspecified).
 template <int N>
 double SignFunctionCare<N>::extract_roots_from_top_blocks(const CareOptions& options) {

@@ -1,6 +1,6 @@
 // Backward integration of the DRE with its own error estimate; see
 // backward_integration_solver.hpp.
-#include "solvers/riccati/backward_integration_solver.hpp"
+#include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // Steady-state root with warm start and reuse (see care_root_tracker.hpp).
-#include "solvers/riccati/care_root_tracker.hpp"
+#include "solvers/riccati/care/care_root_tracker.hpp"
 
 namespace qsddre::riccati {
 

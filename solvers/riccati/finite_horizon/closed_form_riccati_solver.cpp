@@ -1,14 +1,14 @@
-// Closed-form finite-horizon solver, paper Section 5 (see closed_form_solver.hpp).
-#include "solvers/riccati/closed_form_solver.hpp"
+// Closed-form finite-horizon solver, paper Section 5 (see closed_form_riccati_solver.hpp).
+#include "solvers/riccati/finite_horizon/closed_form_riccati_solver.hpp"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "solvers/common/format.hpp"
-#include "solvers/riccati/matrix_exponential.hpp"
-#include "solvers/riccati/small_inverse.hpp"
-#include "solvers/riccati/small_product.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
 
 namespace qsddre::riccati {
 

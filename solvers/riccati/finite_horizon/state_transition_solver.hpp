@@ -45,7 +45,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "solvers/riccati/finite_horizon_solver.hpp"
+#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::riccati {
 

@@ -1,5 +1,5 @@
 // Bartels–Stewart Lyapunov solver (see lyapunov.hpp).
-#include "solvers/riccati/lyapunov.hpp"
+#include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 #include <cmath>
 #include <complex>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "solvers/common/format.hpp"
-#include "solvers/riccati/lapack.hpp"
+#include "solvers/riccati/dense/lapack.hpp"
 
 namespace qsddre::riccati {
 

@@ -1,4 +1,4 @@
-#include "solvers/riccati/reference_solution.hpp"
+#include "solvers/riccati/finite_horizon/reference_solution.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

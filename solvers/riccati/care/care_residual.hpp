@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "solvers/riccati/small_product.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
 
 namespace qsddre::riccati {
 

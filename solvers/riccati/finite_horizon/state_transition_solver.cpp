@@ -1,5 +1,5 @@
 // Davison–Maki, one-shot and stepped; see state_transition_solver.hpp.
-#include "solvers/riccati/state_transition_solver.hpp"
+#include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
 
 #include <cmath>
 #include <limits>
