@@ -16,3 +16,4 @@ target_sources(qsddre_solvers PRIVATE
   finite_horizon/steady_state_riccati_solver.cpp
   fault_injection_solver.cpp
   solver_registry.cpp)
+add_subdirectory(multiprecision)

@@ -1,5 +1,6 @@
 qsddre_add_test(test_registry SOURCES test_registry.cpp LIBS qsddre::solvers)
 add_subdirectory(ode)
+add_subdirectory(multiprecision)
 add_subdirectory(reference)
 add_subdirectory(riccati_core)
 add_subdirectory(riccati_integration)

@@ -1,0 +1,1 @@
+qsddre_add_test(test_riccati_oracle SOURCES test_riccati_oracle.cpp LIBS qsddre_multiprecision)
