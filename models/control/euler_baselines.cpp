@@ -90,24 +90,37 @@ ControlCommand EulerSmcController::compute(double t_s, const Eigen::Ref<const Ei
   const EulerView v = view(state, "EulerSmcController");
   const auto& g = options_.smc;
   const auto& plant = options_.plant;
-  // Translation: s_t = e' + Lambda_t e; u_t = m (D xi1'/m - K_t tanh(s_t / sigma)) (N).
+  const double sign = g.tanh_sign == SmcTanhSign::Minus ? -1.0 : 1.0;
+  // s = e' + Lambda e (or, read literally, e + Lambda e).
+  const auto surface = [&](const Eigen::Vector3d& e, const Eigen::Vector3d& e_rate, const Eigen::Vector3d& lambda) {
+    return Eigen::Vector3d((g.surface == SmcSurface::RatePlusError ? e_rate : e) + lambda.cwiseProduct(e));
+  };
+  // Translation: u_t = m (D xi1'/m -/+ K_t tanh(s_t / sigma)) (N).
   const Eigen::Vector3d e_t = v.position - reference.position_m;
-  const Eigen::Vector3d s_t = (v.velocity - reference.velocity_m_per_s) + g.lambda_translation.cwiseProduct(e_t);
-  const Eigen::Vector3d force_n = plant.drag_kg_per_s.cwiseProduct(v.velocity) -
-                                  plant.mass_kg * g.k_translation.cwiseProduct(tanh_of(s_t, g.boundary_layer));
-  const CascadeSetpoint s =
-      cascade_setpoint(options_, t_s, force_n / plant.mass_kg, v.rotation.col(2), reference.yaw_rad);
-  // Orientation: s_o = eta' + Lambda_o e_o; alpha = eta''_cmd = -K_o tanh(s_o / sigma);
+  const Eigen::Vector3d s_t = surface(e_t, v.velocity - reference.velocity_m_per_s, g.lambda_translation);
+  const Eigen::Vector3d force_n = plant.drag_kg_per_s.cwiseProduct(v.velocity) +
+                                  sign * plant.mass_kg * g.k_translation.cwiseProduct(tanh_of(s_t, g.boundary_layer));
+  const Eigen::Vector3d u_t =
+      g.translation_output == SmcTranslationOutput::DividedByMass ? Eigen::Vector3d(force_n / plant.mass_kg) : force_n;
+  const CascadeSetpoint s = cascade_setpoint(options_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
+  // Orientation: s_o = eta' + Lambda_o e_o; alpha = eta''_cmd = -/+ K_o tanh(s_o / sigma);
   // tau_B = nu2 x J nu2 + J (W' eta' + W alpha)  (= W^-T (C eta' + J_c alpha)).
+  // With SmcOrientationUnits::Torque the K_o term is a generalised torque outside J_c:
+  // tau_B = nu2 x J nu2 + J W' eta' + W^-T (-/+ K_o tanh(s_o / sigma)).
   const Eigen::Vector3d e_o = attitude_error(v.eta, s);
-  const Eigen::Vector3d s_o = v.eta_rate + g.lambda_orientation.cwiseProduct(e_o);
-  const Eigen::Vector3d alpha = -g.k_orientation.cwiseProduct(tanh_of(s_o, g.boundary_layer));
+  const Eigen::Vector3d s_o = surface(e_o, v.eta_rate, g.lambda_orientation);
+  const Eigen::Vector3d correction = sign * g.k_orientation.cwiseProduct(tanh_of(s_o, g.boundary_layer));
   const Eigen::Matrix3d inertia = plant.inertia_kg_m2.asDiagonal();
-  const Eigen::Vector3d body_acceleration =
-      kinematic_matrix_rate(v.eta, v.eta_rate) * v.eta_rate + quadrotor::euler_kinematic_matrix(v.eta) * alpha;
+  const Eigen::Matrix3d w = quadrotor::euler_kinematic_matrix(v.eta);
+  const Eigen::Vector3d rate_term = kinematic_matrix_rate(v.eta, v.eta_rate) * v.eta_rate;
+  const Eigen::Vector3d torque_nm =
+      g.orientation_units == SmcOrientationUnits::Acceleration
+          ? Eigen::Vector3d(v.body_rate.cross(inertia * v.body_rate) + inertia * (rate_term + w * correction))
+          : Eigen::Vector3d(v.body_rate.cross(inertia * v.body_rate) + inertia * rate_term +
+                            w.transpose().partialPivLu().solve(correction));
   ControlCommand command;
   command.thrust_n = s.thrust_n;
-  command.torque_nm = v.body_rate.cross(inertia * v.body_rate) + inertia * body_acceleration;
+  command.torque_nm = torque_nm;
   write_setpoint(s, diagnostics);
   return command;
 }

@@ -21,6 +21,11 @@
 //     tau_B = nu2 x J nu2 + J (W' eta' + W alpha), alpha = -K_o tanh(s_o / sigma):
 //     feedback linearisation of the exact Euler-angle dynamics (no C matrix
 //     formula needed). The printed law has no -Lambda e' term; we follow it.
+//     Readings of the printed law (SmcGains, measured by `ambiguities`):
+//     u_t fed as printed in N as the acceleration (SmcTranslationOutput::AsPrinted);
+//     the surface as extracted, s = e + Lambda e (SmcSurface::ErrorOnly); the
+//     sign of the tanh term (SmcTanhSign::Plus); K_o tanh(s_o / sigma) as a
+//     generalised torque outside B_o^-1 (SmcOrientationUnits::Torque).
 // Near pitch = +-90 deg W^-1 does not exist: the Euler plant stops the run
 // (euler-singularity) before the controller is asked there.
 

@@ -16,7 +16,8 @@ SubsystemSdc translation_sdc(const QuadrotorParameters& p, const QuaternionState
   else
     sdc.state_matrix.topRightCorner<3, 3>() = rotation_matrix(x.segment<4>(qs::kQuaternion));
   sdc.state_matrix.bottomRightCorner<3, 3>() = (-p.drag_kg_per_s / p.mass_kg).asDiagonal();
-  const double input_scale = options.translation_input == TranslationInput::Acceleration ? 1.0 : 1.0 / p.mass_kg;
+  const double input_scale =
+      options.translation_input == TranslationInput::Acceleration ? 1.0 : 1.0 / p.mass_kg;  // I/m
   sdc.input_matrix.bottomRows<3>() = input_scale * Eigen::Matrix3d::Identity();
   return sdc;
 }
@@ -57,7 +58,7 @@ Eigen::Vector3d translation_subsystem_input(const QuadrotorParameters& p, const 
                                             const SdcOptions& options) {
   Eigen::Vector3d force_n = thrust_axis(x.segment<4>(qs::kQuaternion)) * thrust_n;
   force_n(2) -= p.mass_kg * p.gravity_m_per_s2;
-  return options.translation_input == TranslationInput::Acceleration ? Eigen::Vector3d(force_n / p.mass_kg) : force_n;
+  return options.translation_input == TranslationInput::Force ? force_n : Eigen::Vector3d(force_n / p.mass_kg);
 }
 
 }  // namespace qsddre::quadrotor

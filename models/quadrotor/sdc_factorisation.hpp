@@ -15,6 +15,10 @@
 //   T_B = m R3 . (u_t + g e3) and Eq. (26) treat u_t as an acceleration, so the
 //   default is B_t = [0; I] (TranslationInput::Acceleration); with
 //   TranslationInput::Force, B_t = [0; I/m] and u_t = R3 T_B - m g e3 (N).
+//   TranslationInput::PrintedMassScaled is the literal reading: B_t = [0; I/m]
+//   with R_t = I in the Riccati, and u_t = -R_t^-1 B_t^T K_t x_t used as
+//   printed, as the acceleration of Eq. (26) and the thrust formula (no
+//   division by m): a 1/m-scaled gain whose units do not balance.
 //   The drag block -D/m is exact.
 // Orientation: x_o = [q_v; nu2] (vector part of q, body rate), u_o = tau_B (N m):
 //   A_o(x) = [[0, c Q(2:4,2:4)], [0, -J^-1 [nu2 x] J]],   B_o = [[0], [J^-1]].
@@ -44,8 +48,9 @@ enum class TranslationKinematics {
   RotationMatrix,  ///< top-right block R(q) as printed
 };
 enum class TranslationInput {
-  Acceleration,  ///< B_t = [0; I], u_t in m/s^2 (default)
-  Force,         ///< B_t = [0; I/m], u_t in N
+  Acceleration,       ///< B_t = [0; I], u_t in m/s^2 (default)
+  Force,              ///< B_t = [0; I/m], u_t in N
+  PrintedMassScaled,  ///< B_t = [0; I/m] in the Riccati, u_t used as an acceleration as printed (literal)
 };
 enum class QuaternionRateFactor {
   Paper,  ///< A_o kinematic block Q(2:4,2:4), as printed (default)
@@ -82,7 +87,7 @@ struct SubsystemSdc {
 /// x_o = [q1 q2 q3; p q r].
 [[nodiscard]] SubsystemVector orientation_subsystem_state(const QuaternionState& x);
 /// The u_t that thrust T_B realises at attitude q: R3(q) T_B / m - g e3
-/// (Acceleration) or R3(q) T_B - m g e3 (Force).
+/// (Acceleration, PrintedMassScaled) or R3(q) T_B - m g e3 (Force).
 [[nodiscard]] Eigen::Vector3d translation_subsystem_input(const QuadrotorParameters& parameters,
                                                           const QuaternionState& x, double thrust_n,
                                                           const SdcOptions& options = {});
