@@ -2,11 +2,14 @@ find_package(benchmark REQUIRED)
 
 # qsddre_add_bench(NAME SOURCES... [LIBS ...]): one Google Benchmark binary in
 # build/<preset>/bin, run by `./qsddre bench` (see bench/README.md).
+# bench_main.cpp: main() with counters in plain scientific notation.
+add_library(qsddre_bench_main OBJECT bench_main.cpp)
+target_link_libraries(qsddre_bench_main PRIVATE benchmark::benchmark qsddre_warnings)
 function(qsddre_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:qsddre_bench_main>)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings benchmark::benchmark)
 endfunction()
 
 qsddre_add_bench(bench_core SOURCES bench_core.cpp LIBS qsddre::experiments)

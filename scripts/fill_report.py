@@ -22,7 +22,19 @@ It must select exactly one row, unless `agg=min|max|count` reduces the
 matching rows (min/max numerically, ignoring nan). A selection that does not
 resolve is reported like a missing CSV.
 
-usage: scripts/fill_report.py REPORT.md [REPORT.md ...]
+The bare word `host` in a marker (`<!-- BEGIN csv results/bench/x.csv host -->`)
+says its figures depend on the machine (wall times, benchmark timings): a
+missing CSV keeps the block's current text (no failure), and `--check` does
+not compare it.
+
+usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check] REPORT.md [REPORT.md ...]
+
+  (default)      fill each REPORT.md in place
+  --out DIR      write the filled copy to DIR/<report path> (e.g. results/papers/nekoo2022/README.md);
+                 the committed report is left alone (`./qsddre reproduce` does this)
+  --results DIR  read the CSVs named `results/...` from DIR/... instead (a test's scratch directory)
+  --check        write nothing; compare every block and value that is not `host` (and whose CSV
+                 exists) with the report's committed text; exit 1 listing each that differs
 """
 import csv
 import fnmatch
@@ -40,7 +52,17 @@ def options(text):
     out = {}
     for key, value in re.findall(r"(\w+)=(\S+)", text):
         out[key] = value
+    out["host"] = "host" in re.sub(r"\w+=\S+", "", text).split()
     return out
+
+
+RESULTS = None  # --results DIR: where `results/...` paths resolve
+
+
+def csv_path(rel):
+    if RESULTS is not None and rel.startswith("results/"):
+        return RESULTS / rel[len("results/"):]
+    return ROOT / rel
 
 
 def selected_rows(path, opts):
@@ -81,44 +103,89 @@ def markdown_table(path, opts):
     return "\n".join(lines) + "\n"
 
 
-def fill(report):
+def fill(report, check=False):
+    """The filled text of `report`; the problems found; the differences to
+    the current text of the blocks `--check` compares."""
     text = report.read_text()
-    missing = []
+    missing, differences = [], []
 
     def replace(match):
-        start, rel, rest, _, end = match.groups()
-        path = ROOT / rel
+        start, rel, rest, old, end = match.groups()
+        opts = options(rest)
+        path = csv_path(rel)
         if not path.exists():
+            if opts["host"]:
+                return match.group(0)  # host-dependent figures from another command: keep them
             missing.append(rel)
             return f"{start}_(not generated yet: run `./qsddre reproduce` to produce `{rel}`)_\n{end}"
-        return start + markdown_table(path, options(rest)) + end
+        new = markdown_table(path, opts)
+        if not opts["host"] and new != old:
+            differences.append(f"{report}: table {rel} {rest.strip()}")
+        return start + new + end
 
     def replace_value(match):
-        start, rel, rest, _, end = match.groups()
-        path = ROOT / rel
+        start, rel, rest, old, end = match.groups()
+        opts = options(rest)
+        path = csv_path(rel)
         if not path.exists():
+            if opts["host"]:
+                return match.group(0)
             missing.append(rel)
             return f"{start}_(not generated yet)_{end}"
-        value, why = single_value(path, options(rest))
+        value, why = single_value(path, opts)
         if value is None:
             missing.append(f"{rel} ({rest.strip()}): {why}")
             return f"{start}_(unresolved: {why})_{end}"
+        if not opts["host"] and value != old:
+            differences.append(f"{report}: value {rel} {rest.strip()}: committed {old!r}, measured {value!r}")
         return start + value + end
 
     new = VALUE.sub(replace_value, BLOCK.sub(replace, text))
-    report.write_text(new)
-    return missing
+    return new, missing, differences
 
 
 def main():
-    if len(sys.argv) < 2:
+    global RESULTS
+    args = sys.argv[1:]
+    out_dir, check, reports = None, False, []
+    while args:
+        a = args.pop(0)
+        if a == "--out" and args:
+            out_dir = pathlib.Path(args.pop(0))
+        elif a == "--results" and args:
+            RESULTS = pathlib.Path(args.pop(0)).resolve()
+        elif a == "--check":
+            check = True
+        elif a.startswith("-"):
+            sys.exit(f"fill_report: unknown option {a!r}\n{__doc__}")
+        else:
+            reports.append(pathlib.Path(a))
+    if not reports:
         sys.exit(__doc__)
-    missing = []
-    for name in sys.argv[1:]:
-        missing += fill(pathlib.Path(name))
+    missing, differences = [], []
+    for report in reports:
+        new, m, d = fill(report)
+        missing += m
+        differences += d
+        if check:
+            continue
+        if out_dir is None:
+            report.write_text(new)
+        else:
+            target = out_dir / report.resolve().relative_to(ROOT)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            tmp = target.with_suffix(target.suffix + ".tmp")
+            tmp.write_text(new)
+            tmp.replace(target)
+            print(f"fill_report: wrote {target}", file=sys.stderr)
     for m in missing:
         print(f"fill_report: missing {m}", file=sys.stderr)
-    sys.exit(1 if missing else 0)
+    if check:
+        for d in differences:
+            print(f"fill_report: differs from the committed report: {d}", file=sys.stderr)
+        if not differences:
+            print("fill_report: every compared table and value equals the committed report", file=sys.stderr)
+    sys.exit(1 if missing or (check and differences) else 0)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ add_subdirectory(models)
 add_subdirectory(experiments)
 add_subdirectory(study)
 add_subdirectory(fuzz)
+add_subdirectory(reproduce)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.

@@ -20,15 +20,35 @@ int main(int argc, char** argv) {
   options.integrators = qsddre::ode::integrator_registry().names();
   CLI::App app("SDDRE closed loop with every Riccati solver x every integrator", "closed_loop_matrix");
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  bool no_plots = false;
+  app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.add_flag("--quick", quick, "0.5 s flights (every solver and integrator still flies), for CI");
   app.add_option("--gain-samples", options.gain_samples, "states sampled along each trajectory for the gain check")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  std::vector<std::string> chosen_solvers, chosen_integrators;
+  app.add_option("--solver", chosen_solvers,
+                 "fly only this Riccati solver (repeatable; default: every registered one)");
+  app.add_option("--integrator", chosen_integrators, "fly only this integrator (repeatable; default: every one)");
   app.footer("Solvers: " + solvers.joined_names() +
              "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
   if (const auto exit_code =
           qe::parse_experiment_command_line(app, argc, argv, "closed_loop_matrix", out_dir, std::cout, std::cerr))
     return *exit_code;
+  for (const auto& s : chosen_solvers)
+    if (!solvers.contains(s)) {
+      std::cerr << "closed_loop_matrix: --solver: unknown " << solvers.kind() << " \"" << s
+                << "\"; valid choices: " << solvers.joined_names() << "\n";
+      return qe::kExitBadInput;
+    }
+  for (const auto& i : chosen_integrators)
+    if (!qsddre::ode::integrator_registry().contains(i)) {
+      std::cerr << "closed_loop_matrix: --integrator: unknown integrator \"" << i
+                << "\"; valid choices: " << qsddre::ode::integrator_registry().joined_names() << "\n";
+      return qe::kExitBadInput;
+    }
+  if (!chosen_solvers.empty()) options.solvers = chosen_solvers;
+  if (!chosen_integrators.empty()) options.integrators = chosen_integrators;
   try {
     std::vector<qe::MatrixRow> rows;
     for (const char* name : {"regulation", "cobra"}) {
@@ -62,9 +82,43 @@ int main(int argc, char** argv) {
                     std::to_string(r.solver_failures) + " failed solves (" + r.solver_failure_detail +
                     "); last: " + r.last_solver_failure + "\n";
     output.files.emplace_back("failures.md", failures);
+    // One point per flight (rows of table.csv), one series per scenario; labels solver / integrator.
+    const auto series = [](const std::string& scenario, const std::string& column, const std::string& title) {
+      return qe::PlotLine{"table.csv",
+                          "(column(0)):(strcol(\"scenario\") eq \"" + scenario + "\" ? column(\"" + column +
+                              "\") : NaN):xtic(strcol(\"solver\").\" / \".strcol(\"integrator\"))",
+                          "points pt 7 ps 1.5", title, ""};
+    };
+    qe::Plot error{"position_error.png",
+                   "final position error of each flight",
+                   "flight (solver / integrator)",
+                   "position error at tf (mm)",
+                   "",
+                   false,
+                   false,
+                   {}};
+    error.lines = {series("regulation", "position_error_mm", "regulation"),
+                   series("cobra", "position_error_mm", "cobra")};
+    error.log_y = true;
+    error.rotate_x_tics = true;
+    qe::Plot gains{"gain_difference.png",
+                   "largest gain difference to the long double reference along each flight",
+                   "flight (solver / integrator)",
+                   "||G - G_ref||_F / ||G_ref||_F (dimensionless)",
+                   "",
+                   false,
+                   false,
+                   {}};
+    gains.lines = {series("regulation", "max_translation_gain_difference", "regulation, translation"),
+                   series("regulation", "max_orientation_gain_difference", "regulation, orientation"),
+                   series("cobra", "max_translation_gain_difference", "cobra, translation"),
+                   series("cobra", "max_orientation_gain_difference", "cobra, orientation")};
+    gains.log_y = true;
+    gains.rotate_x_tics = true;
+    output.plots = {error, gains};
     std::cout << output.table.markdown() << "\n" << failures;
     qe::write_experiment_output(out_dir, output, {"closed_loop_matrix", std::vector<std::string>(argv, argv + argc), 0},
-                                false, std::cerr);
+                                !no_plots, std::cerr);
     std::cerr << "closed_loop_matrix: results in " << out_dir.string() << "/\n";
   } catch (const std::exception& e) {
     std::cerr << "closed_loop_matrix: run failed: " << e.what() << "\n";

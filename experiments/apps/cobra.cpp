@@ -7,26 +7,33 @@
 
 #include "experiments/core/experiment_cli.hpp"
 #include "experiments/core/flight.hpp"
+#include "experiments/core/paper_numbers.hpp"
 
 namespace qe = qsddre::experiments;
 
 namespace {
 
-constexpr double kPaperSddreErrorMm = 7.75;  // Section 7.2
-
 qe::PlotLine line(const std::string& controller, const std::string& columns, const std::string& title) {
   return {"cobra_" + controller + ".csv", columns, "lines", title, ""};
 }
 
-qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptions&) {
-  qe::Table table({"controller", "plant", "status", "stop_time_s", "position_error_mm", "paper_position_error_mm",
-                   "peak_pitch_deg", "min_altitude_m", "altitude_loss_m", "peak_thrust_n", "peak_torque_nm",
-                   "solver_failures", "wall_time_s"});
+qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptions& options) {
+  // The paper's number and figure numbers only beside a run of the paper's own scenario.
+  const bool paper_run = options.paper_scenario;
+  const auto fig = [&](const std::string& title, const std::string& figure) {
+    return paper_run ? title + " (paper " + figure + ")" : title;
+  };
+  std::vector<std::string> columns = {"controller", "plant", "status", "stop_time_s", "position_error_mm"};
+  if (paper_run) columns.push_back("paper_position_error_mm");
+  for (const char* c : {"peak_pitch_deg", "min_altitude_m", "altitude_loss_m", "peak_thrust_n", "peak_torque_nm",
+                        "solver_failures", "wall_time_s"})
+    columns.push_back(c);
+  qe::Table table(columns);
   qe::ExperimentOutput out(table);
   const std::string primary = scenario.controllers.front();
   std::vector<qe::Plot> plots;
   plots.push_back({"position.png",
-                   "position, " + primary + " (paper Fig. 10)",
+                   fig("position, " + primary, "Fig. 10"),
                    "t (s)",
                    "position (m)",
                    "",
@@ -35,7 +42,7 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
                    {line(primary, "\"t_s\":\"x_m\"", "x"), line(primary, "\"t_s\":\"y_m\"", "y"),
                     line(primary, "\"t_s\":\"z_m\"", "z")}});
   plots.push_back({"euler_angles.png",
-                   "Euler angles, " + primary + " (paper Fig. 11)",
+                   fig("Euler angles, " + primary, "Fig. 11"),
                    "t (s)",
                    "angle (deg)",
                    "",
@@ -46,16 +53,16 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
                     line(primary, "\"t_s\":\"yaw_deg\"", "yaw"),
                     line(primary, "\"t_s\":\"pitch_heading_deg\"", "pitch in heading plane (atan2)")}});
   plots.push_back({"quaternion.png",
-                   "quaternion, " + primary + " (paper Fig. 13)",
+                   fig("quaternion, " + primary, "Fig. 13"),
                    "t (s)",
-                   "component",
+                   "component (unit quaternion, dimensionless)",
                    "",
                    false,
                    false,
                    {line(primary, "\"t_s\":\"qw\"", "q0"), line(primary, "\"t_s\":\"qx\"", "q1"),
                     line(primary, "\"t_s\":\"qy\"", "q2"), line(primary, "\"t_s\":\"qz\"", "q3")}});
   qe::Plot trajectory{"trajectory_3d.png",
-                      "Cobra trajectory with body z axis markers (paper Fig. 12)",
+                      fig("Cobra trajectory with body z axis markers", "Fig. 12"),
                       "x (m)",
                       "y (m)",
                       "z (m)",
@@ -65,10 +72,10 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   qe::Plot altitude{"altitude.png", "altitude of every controller", "t (s)", "z (m)", "", false, false, {}};
   qe::Plot pitch{
       "pitch_all.png", "pitch in the heading plane, every controller", "t (s)", "pitch (deg)", "", false, false, {}};
-  qe::Plot thrust{"thrust.png", "thrust (paper Fig. 14)", "t (s)", "T_B (N)", "", false, false, {}};
+  qe::Plot thrust{"thrust.png", fig("thrust", "Fig. 14"), "t (s)", "T_B (N)", "", false, false, {}};
   plots.push_back(
       {"torques.png",
-       "torques, " + primary + " (paper Fig. 15)",
+       fig("torques, " + primary, "Fig. 15"),
        "t (s)",
        "torque (N m)",
        "",
@@ -79,14 +86,16 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   for (const auto& name : scenario.controllers) {
     const qe::FlightOutcome f = qe::fly(scenario, name);
     const auto& m = f.metrics;
-    out.table.add_row({name, f.plant == qsddre::control::PlantKind::Quaternion ? "quaternion" : "euler",
-                       std::string(qe::to_string(f.status)), qe::Table::number(f.stop_time_s, 4),
-                       qe::Table::number(m.position_error_mm, 4),
-                       name == "sddre" ? qe::Table::number(kPaperSddreErrorMm, 3) : "",
-                       qe::Table::number(m.peak_pitch_deg, 4), qe::Table::number(m.min_altitude_m, 4),
-                       qe::Table::number(m.altitude_loss_m, 4), qe::Table::number(m.peak_thrust_n, 4),
-                       qe::Table::number(m.peak_torque_nm, 4), std::to_string(f.solver_failures),
-                       qe::Table::number(f.wall_time_s, 3)});
+    const auto metric = [&](double value) { return qe::reported_metric(f, value, 4); };
+    std::vector<std::string> row = {name, f.plant == qsddre::control::PlantKind::Quaternion ? "quaternion" : "euler",
+                                    qe::reported_status(f), qe::Table::number(f.stop_time_s, 4),
+                                    metric(m.position_error_mm)};
+    if (paper_run) row.push_back(name == "sddre" ? qe::Table::number(qe::paper::kCobraSddrePositionErrorMm, 3) : "");
+    for (auto cell :
+         {metric(m.peak_pitch_deg), metric(m.min_altitude_m), metric(m.altitude_loss_m), metric(m.peak_thrust_n),
+          metric(m.peak_torque_nm), std::to_string(f.solver_failures), qe::Table::number(f.wall_time_s, 3)})
+      row.push_back(std::move(cell));
+    out.table.add_row(std::move(row));
     if (!f.message.empty()) out.notes.push_back(name + ": stopped: " + f.message);
     if (!f.last_solver_failure.empty()) out.notes.push_back(name + ": last solver failure: " + f.last_solver_failure);
     out.files.emplace_back("cobra_" + name + ".csv", f.series.to_csv());
@@ -100,6 +109,13 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
       {"cobra_" + primary + ".csv",
        "\"x_m\":\"y_m\":\"z_m\":(0.4*column(\"body_z_x\")):(0.4*column(\"body_z_y\")):(0.4*column(\"body_z_z\"))",
        "vectors", primary + " body z axis", "10"});
+  const Eigen::Vector3d& start = scenario.initial.position_m;
+  const Eigen::Vector3d& goal = scenario.target.position_m;
+  trajectory.markers = {{"start", start.x(), start.y(), start.z()}, {"target", goal.x(), goal.y(), goal.z()}};
+  const char* axes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    plots[0].lines.push_back({"", qe::Table::number(goal(i), 17), "lines", std::string("target ") + axes[i], ""});
+  altitude.lines.push_back({"", qe::Table::number(goal.z(), 17), "lines", "target z", ""});
   plots.push_back(std::move(trajectory));
   plots.push_back(std::move(altitude));
   plots.push_back(std::move(pitch));

@@ -261,9 +261,10 @@ int main(int argc, char** argv) {
   app.footer(
       "A campaign names its controllers and SDDRE solvers in its keys \"controllers\" and \"sddre_solvers\""
       " (experiments/campaigns/README.md).\n" +
-      qe::registered_plugins_help());
-  if (auto exit_code =
-          qe::parse_experiment_command_line(app, argc, argv, "monte_carlo", o.out_dir, std::cout, std::cerr))
+      qe::registered_plugins_help(false));
+  // The directory is the campaign's resumable journal (runs.csv, campaign.json, replay_*/): not run-owned.
+  if (auto exit_code = qe::parse_experiment_command_line(app, argc, argv, "monte_carlo", o.out_dir, std::cout,
+                                                         std::cerr, /*owns_directory=*/false))
     return *exit_code;
   const std::vector<std::string> command_line(argv, argv + argc);
   qe::Campaign campaign;

@@ -34,6 +34,7 @@ target_sources(qsddre_experiments PRIVATE
   output_files.cpp
   plots.cpp
   provenance.cpp
+  readings.cpp
   scenario.cpp
   table.cpp
   time_series.cpp)

@@ -4,11 +4,15 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <set>
 #include <system_error>
+#include <vector>
 
+#include "experiments/core/provenance.hpp"
 #include "solvers/common/format.hpp"
 
 namespace qsddre::experiments {
@@ -32,13 +36,47 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std:
 
 std::optional<int> parse_experiment_command_line(CLI::App& app, int argc, char** argv, std::string_view program,
                                                  const std::filesystem::path& out_dir, std::ostream& out,
-                                                 std::ostream& err) {
+                                                 std::ostream& err, bool owns_directory) {
+  bool force = false;
+  if (owns_directory)
+    app.add_flag("--force", force,
+                 "write into --out even if it holds another experiment's run or files no run wrote (they are kept)");
   if (auto exit_code = parse_command_line(app, argc, argv, program, out, err)) return exit_code;
-  if (const std::string problem = check_output_directory(out_dir); !problem.empty()) {
+  std::string problem = check_output_directory(out_dir);
+  if (problem.empty() && owns_directory) problem = check_output_ownership(out_dir, program, force);
+  if (!problem.empty()) {
     err << program << ": " << problem << "\n";
     return kExitBadInput;
   }
   return std::nullopt;
+}
+
+std::string check_output_ownership(const std::filesystem::path& directory, std::string_view experiment, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (force || !fs::is_directory(directory, ec)) return {};
+  const std::optional<PreviousRun> previous = read_previous_run(directory);
+  std::set<std::string> listed;
+  if (previous) listed.insert(previous->files.begin(), previous->files.end());
+  listed.insert("provenance.json");
+  std::vector<std::string> unknown;
+  for (const auto& entry : fs::directory_iterator(directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!listed.contains(name)) unknown.push_back(name);
+  }
+  std::sort(unknown.begin(), unknown.end());
+  const std::string where = "--out " + directory.string() + ": ";
+  const std::string remedy = "; choose another --out, or pass --force (nothing is removed but the manifest's files)";
+  if (previous && previous->experiment != experiment)
+    return where + "holds a run of " + (previous->experiment.empty() ? "an unknown experiment" : previous->experiment) +
+           ", not " + std::string(experiment) + remedy;
+  if (!unknown.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < unknown.size() && i < 5; ++i) names += (i ? ", " : "") + unknown[i];
+    if (unknown.size() > 5) names += ", ... (" + std::to_string(unknown.size()) + " in all)";
+    return where + "holds files no run's manifest (provenance.json \"files\") lists: " + names + remedy;
+  }
+  return {};
 }
 
 std::string check_number(std::string_view flag, double value, double min, double max) {

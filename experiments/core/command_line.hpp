@@ -27,12 +27,22 @@ inline constexpr int kExitBadInput = 2;
 [[nodiscard]] std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std::string_view program,
                                                     std::ostream& out, std::ostream& err);
 
-/// parse_command_line, then check_output_directory(out_dir) (below): the
-/// complete front door of an experiment binary with an --out DIR option.
+/// parse_command_line, then check_output_directory(out_dir) and, when the
+/// run owns its directory, check_output_ownership (below): the complete
+/// front door of an experiment binary with an --out DIR option. An owning
+/// binary gets a --force flag here.
 [[nodiscard]] std::optional<int> parse_experiment_command_line(CLI::App& app, int argc, char** argv,
                                                                std::string_view program,
                                                                const std::filesystem::path& out_dir, std::ostream& out,
-                                                               std::ostream& err);
+                                                               std::ostream& err, bool owns_directory = true);
+
+/// Each run owns its output directory: a directory that is empty, missing,
+/// or holds only what the previous run of the same `experiment` wrote (its
+/// provenance.json manifest) is fine (that run's files are replaced). Anything
+/// else — another experiment's run, files no manifest lists — is refused
+/// unless `force`. Empty if fine, else "--out DIR: <problem>".
+[[nodiscard]] std::string check_output_ownership(const std::filesystem::path& directory, std::string_view experiment,
+                                                 bool force);
 
 /// A finite number within [min, max], or a message naming the flag and the
 /// value ("--horizon: must be a finite number >= 0, got nan"); empty if fine.

@@ -11,8 +11,10 @@
 // Common options: --out DIR (default results/<experiment>/), --scenario FILE
 // (default experiments/scenarios/<experiment>.json), --solver (both SDDRE
 // subsystems), --translation-solver, --orientation-solver, --integrator,
-// --controller NAME (repeatable; default: the scenario's list), --quick,
-// --no-plots. --help lists the registered solvers, integrators and controllers.
+// --controller NAME (repeatable; default: the scenario's list), --variant NAME
+// (repeatable: a reading of the paper, readings.hpp), --quick, --no-plots,
+// --force (command_line.hpp: output directory ownership). --help lists the registered solvers, integrators and
+// controllers.
 
 #include <filesystem>
 #include <functional>
@@ -35,8 +37,12 @@ struct ExperimentOptions {
   std::string orientation_solver;
   std::string integrator;
   std::vector<std::string> controllers;
+  std::vector<std::string> variants;  ///< --variant: readings of the paper (readings.hpp) on top of the scenario's
   bool quick = false;
   bool plots = true;
+  /// The scenario file is one of the paper's (regulation.json or cobra.json, byte for byte):
+  /// only then do tables print the paper's numbers and figures carry its figure numbers.
+  bool paper_scenario = false;
 };
 
 /// What an experiment hands back to the plumbing to print and write.
@@ -64,11 +70,13 @@ using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, c
 int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run, std::ostream& out,
                         std::ostream& err);
 
-/// The --help footer listing the registered solvers, integrators and controllers.
-[[nodiscard]] std::string registered_plugins_help();
+/// The --help footer listing the registered solvers, integrators and
+/// controllers; with `experiment_flags` each heading names the common
+/// options that select them (binaries without those options pass false).
+[[nodiscard]] std::string registered_plugins_help(bool experiment_flags = true);
 
 /// Applies --solver / --translation-solver / --orientation-solver /
-/// --integrator / --controller to a scenario and re-validates the names
+/// --integrator / --controller / --variant to a scenario and re-validates the names
 /// (ScenarioError on an unknown one).
 void apply_overrides(const ExperimentOptions& options, Scenario& scenario);
 

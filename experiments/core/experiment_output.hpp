@@ -11,10 +11,16 @@
 
 namespace qsddre::experiments {
 
-/// Writes everything in `output` under `directory`; gnuplot problems are
-/// reported on `warnings` (figures are optional, tables are not). Throws
-/// std::runtime_error when a file cannot be written.
+/// Writes everything in `output` under `directory`, then provenance.json
+/// listing every file written (the manifest), then removes the files the
+/// previous run's manifest lists that this run did not write. gnuplot
+/// problems are reported on `warnings` (figures are optional, tables are
+/// not). Throws std::runtime_error when a file cannot be written.
 void write_experiment_output(const std::filesystem::path& directory, const ExperimentOutput& output,
                              const Provenance& provenance, bool draw_plots, std::ostream& warnings);
+
+/// A manifest entry names a file directly inside the output directory (no
+/// '/', not "." or ".."): nothing else is ever removed.
+[[nodiscard]] bool is_plain_file_name(const std::string& name);
 
 }  // namespace qsddre::experiments

@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
+#include "experiments/core/table.hpp"
 #include "models/control/controller_registry.hpp"
 #include "models/control/sddre_controller.hpp"
 #include "models/quadrotor/euler_plant.hpp"
@@ -114,6 +116,22 @@ FlightOutcome fly(const Scenario& s, const std::string& controller_name, const F
   metric_options.heading_yaw_rad = s.target.yaw_rad;
   if (rows > 0) out.metrics = compute_metrics(samples, s.initial.position_m, s.target.position_m, metric_options);
   return out;
+}
+
+bool diverged(const FlightOutcome& f) {
+  return f.status == RunStatus::Completed && !(f.metrics.position_error_mm <= kDivergedPositionErrorMm);
+}
+
+std::string reported_status(const FlightOutcome& f) {
+  return diverged(f) ? "diverged" : std::string(to_string(f.status));
+}
+
+std::string reported_metric(const FlightOutcome& f, double value, int significant) {
+  if (!diverged(f) || !std::isfinite(value) || value == 0.0) return Table::number(value, significant);
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "~%.0e",
+                std::copysign(std::pow(10.0, std::round(std::log10(std::abs(value)))), value));
+  return cell;
 }
 
 }  // namespace qsddre::experiments

@@ -32,20 +32,35 @@ std::string gnuplot_script(const std::vector<Plot>& plots) {
     gp << "\nset output " << quoted(p.png_file) << "\n"
        << "set title " << quoted(p.title) << "\n"
        << "set xlabel " << quoted(p.x_label) << "\nset ylabel " << quoted(p.y_label) << "\n"
-       << (p.log_x ? "set logscale x\n" : "") << (p.log_y ? "set logscale y\n" : "");
+       << (p.log_x ? "set logscale x\n" : "") << (p.log_y ? "set logscale y\n" : "")
+       << (p.rotate_x_tics ? "set xtics rotate by -60 font ',8'\nset bmargin 12\n" : "");
+    for (std::size_t k = 0; k < p.markers.size(); ++k)
+      gp << "$marker" << k << " << EOD\n"
+         << p.markers[k].x << "," << p.markers[k].y << "," << p.markers[k].z << "\nEOD\n";
     if (p.three_d) {
       gp << "set zlabel " << quoted(p.z_label) << "\n" << (p.equal_axes ? "set view equal xyz\n" : "") << "splot ";
     } else {
       gp << "plot ";
     }
+    int dash = 0;
     for (std::size_t i = 0; i < p.lines.size(); ++i) {
       const auto& l = p.lines[i];
-      gp << (i ? ", \\\n     " : "") << quoted(l.csv_file) << (l.every.empty() ? "" : " every " + l.every) << " using "
-         << l.columns << " with " << l.style << " title " << quoted(l.title);
+      const bool dashed = l.style == "lines" || l.style == "linespoints";
+      gp << (i ? ", \\\n     " : "");
+      if (l.csv_file.empty())
+        gp << l.columns;
+      else
+        gp << quoted(l.csv_file) << (l.every.empty() ? "" : " every " + l.every) << " using " << l.columns;
+      gp << " with " << l.style << (dashed ? " lw 2 dt " + std::to_string(++dash) : "") << " title " << quoted(l.title);
     }
+    const char* marker_styles[] = {"pt 7 ps 2 lc rgb 'black'", "pt 5 ps 2 lc rgb 'red'"};
+    for (std::size_t k = 0; k < p.markers.size(); ++k)
+      gp << (p.lines.empty() && k == 0 ? "" : ", \\\n     ") << "$marker" << k << " using 1:2:3 with points "
+         << marker_styles[k % 2] << " title " << quoted(p.markers[k].title);
     gp << "\n";
     if (p.three_d) gp << "unset zlabel\nset view noequal\n";
     if (p.log_x || p.log_y) gp << "unset logscale\n";
+    if (p.rotate_x_tics) gp << "set xtics norotate font ',10'\nunset bmargin\nset xtics autofreq\n";
   }
   gp << "unset output\n";
   return gp.str();

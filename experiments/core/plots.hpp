@@ -12,13 +12,22 @@
 namespace qsddre::experiments {
 
 struct PlotLine {
-  std::string csv_file;         ///< file name relative to the output directory
+  std::string csv_file;         ///< file name relative to the output directory; empty: `columns` is a constant
+                                ///< (a gnuplot expression, e.g. a target line "-2")
   std::string columns;          ///< gnuplot `using` spec with header names, e.g. "\"t_s\":\"x_m\""
   std::string style = "lines";  ///< gnuplot `with` spec
   std::string title;
   std::string every;  ///< optional gnuplot `every` spec, e.g. "100"
 };
 
+/// A labelled point of a 3-D plot (start, target).
+struct PlotMarker {
+  std::string title;
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+/// Lines drawn "with lines" / "with linespoints" get distinct dash patterns
+/// (dt 1, 2, 3, ... in order), so that coinciding curves stay visible.
 struct Plot {
   std::string png_file;  ///< output file name relative to the output directory
   std::string title;
@@ -28,8 +37,10 @@ struct Plot {
   bool three_d = false;     ///< splot instead of plot
   bool equal_axes = false;  ///< 3-D: `set view equal xyz`
   std::vector<PlotLine> lines;
-  bool log_x = false;  ///< logarithmic x axis
-  bool log_y = false;  ///< logarithmic y axis
+  bool log_x = false;                 ///< logarithmic x axis
+  bool log_y = false;                 ///< logarithmic y axis
+  std::vector<PlotMarker> markers{};  ///< 3-D plots: points drawn on top of the lines
+  bool rotate_x_tics = false;         ///< category labels (xtic()) rotated to fit
 };
 
 struct PlotOutcome {

@@ -1,7 +1,10 @@
 #include "experiments/core/provenance.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "qsddre_git_revision.h"  // generated at build time (experiments/core/git_revision.cmake)
@@ -56,8 +59,41 @@ std::string provenance_json(const Provenance& p) {
      << "  \"cxx_flags\": " << json_string(QSDDRE_CXX_FLAGS) << ",\n"
      << "  \"command_line\": [";
   for (size_t i = 0; i < p.command_line.size(); ++i) os << (i ? ", " : "") << json_string(p.command_line[i]);
-  os << "],\n  \"seed\": " << p.seed << ",\n  \"date_utc\": " << json_string(date) << "\n}\n";
+  os << "],\n  \"seed\": " << p.seed << ",\n  \"date_utc\": " << json_string(date) << ",\n"
+     << "  \"scenario_file\": " << json_string(p.scenario_file) << ",\n"
+     << "  \"scenario_fnv1a64\": " << json_string(p.scenario_fnv1a64) << ",\n  \"files\": [";
+  for (size_t i = 0; i < p.files.size(); ++i) os << (i ? ", " : "") << json_string(p.files[i]);
+  os << "]\n}\n";
   return os.str();
+}
+
+std::string file_fnv1a64(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis
+  char ch;
+  while (in.get(ch)) {
+    hash ^= static_cast<unsigned char>(ch);
+    hash *= 1099511628211ull;  // FNV-1a 64 prime
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+std::optional<PreviousRun> read_previous_run(const std::filesystem::path& directory) {
+  std::ifstream in(directory / "provenance.json");
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  PreviousRun run;
+  if (j.contains("experiment") && j["experiment"].is_string()) run.experiment = j["experiment"].get<std::string>();
+  if (j.contains("files") && j["files"].is_array()) {
+    run.has_manifest = true;
+    for (const auto& f : j["files"])
+      if (f.is_string()) run.files.push_back(f.get<std::string>());
+  }
+  return run;
 }
 
 }  // namespace qsddre::experiments

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "experiments/core/json_node.hpp"
+#include "experiments/core/readings.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/common/format.hpp"
 #include "solvers/ode/integrator.hpp"
@@ -62,7 +63,8 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   const nlohmann::json root = parse_json_document(json_text, source, "scenario");
   const JsonNode top(root, "", source, "scenario");
   top.allow_only({"name", "description", "plant", "initial_state", "target", "tf_s", "control_rate_hz", "log_rate_hz",
-                  "integrator", "integrator_max_step_s", "controllers", "sddre", "pd", "smc", "pitch_override"});
+                  "integrator", "integrator_max_step_s", "controllers", "sddre", "pd", "smc", "pitch_override",
+                  "variants"});
   Scenario s;
   s.name = top.string("name");
   s.description = top.string("description");
@@ -130,6 +132,16 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     o.end_s = po.number("end_s");
     if (o.end_s < o.start_s) po.fail(po.child("end_s"), "must be >= start_s, got " + std::to_string(o.end_s));
     o.pitch_rad = po.number("pitch_rad");
+  }
+  if (top.has("variants")) {
+    s.variants = top.strings("variants");
+    for (std::size_t i = 0; i < s.variants.size(); ++i) {
+      const Reading* reading = find_reading(s.variants[i]);
+      if (reading == nullptr)
+        top.fail("/variants/" + std::to_string(i),
+                 "unknown reading \"" + s.variants[i] + "\"; valid choices: " + reading_names());
+      reading->apply(s.controller);
+    }
   }
   validate_names(s, source);
   return s;

@@ -21,6 +21,7 @@
 //   smc: lambda_translation[3], lambda_orientation[3], k_translation[3],
 //        k_orientation[3], boundary_layer
 //   pitch_override (optional): {start_s, end_s, pitch_rad}
+//   variants (optional): [names of readings of the paper, readings.hpp]
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -60,6 +61,7 @@ struct Scenario {
   std::string integrator = "rk4";
   double integrator_max_step_s = 1e-3;
   std::vector<std::string> controllers;
+  std::vector<std::string> variants;  ///< readings applied to `controller` (readings.hpp)
 };
 
 /// Parses and validates a scenario; source names the file in error messages.

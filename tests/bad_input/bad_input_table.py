@@ -98,6 +98,13 @@ case('unknown controller name (flag)', 'cobra', ['--controller', 'sddre', '--con
      '--controller: unknown controller "lqr"; valid choices:')
 case('--out is an existing file', 'regulation', ['--out', '@TMP@/a_file'],
      'exists and is not a directory', files={'a_file': 'x\n'})
+case('unknown reading (flag)', 'regulation', ['--variant', 'b_t_nonsense'],
+     '--variant: unknown reading "b_t_nonsense"; valid choices: a_o_exact_half, b_t_literal')
+case('--out holds another experiment\'s run', 'cobra', ['--out', '@TMP@/run'],
+     'holds a run of regulation, not cobra; choose another --out, or pass --force',
+     files={'run/provenance.json': '{"experiment": "regulation", "files": ["table.csv"]}\n', 'run/table.csv': 'a\n'})
+case('--out holds files no run wrote', 'regulation', ['--out', '@TMP@/mine'],
+     'holds files no run\'s manifest (provenance.json "files") lists: notes.txt', files={'mine/notes.txt': 'x\n'})
 case('--out below an existing file', 'ambiguities', ['--out', '@TMP@/a_file/sub'],
      'a_file is not a directory', files={'a_file': 'x\n'})
 
@@ -146,6 +153,8 @@ case('unknown controller name (scenario)', 'regulation', ['--scenario', S],
 case('unknown solver name (scenario)', 'regulation', ['--scenario', S],
      '/sddre/translation_solver: unknown riccati solver "euler"; valid choices:',
      scenario=edited([('sddre/translation_solver', 'euler')]))
+case('unknown reading (scenario)', 'regulation', ['--scenario', S],
+     '/variants/0: unknown reading "literal"; valid choices:', scenario=edited([('variants', ['literal'])]))
 case('unknown integrator name (scenario)', 'regulation', ['--scenario', S],
      '/integrator: unknown integrator "euler"; valid choices: cvode, rk4', scenario=edited([('integrator', 'euler')]))
 
@@ -155,6 +164,10 @@ for binary in ['riccati_accuracy', 'integrator_study', 'closed_loop_matrix']:
     case('--out is an existing file', binary, ['--out', '@TMP@/a_file'], 'exists and is not a directory',
          files={'a_file': 'x\n'})
 case('unknown solver name (flag)', 'riccati_accuracy', ['--solver', 'euler'], '--solver: euler not in {')
+case('unknown solver name (flag)', 'closed_loop_matrix', ['--solver', 'euler'],
+     '--solver: unknown riccati solver "euler"; valid choices:')
+case('unknown integrator name (flag)', 'closed_loop_matrix', ['--integrator', 'euler'],
+     '--integrator: unknown integrator "euler"; valid choices:')
 case('out of range integer', 'closed_loop_matrix', ['--gain-samples', '0'], '--gain-samples: Value 0 not in range 1 to 1000')
 case('not a number', 'closed_loop_matrix', ['--gain-samples', 'many'], '--gain-samples: Value many not in range')
 

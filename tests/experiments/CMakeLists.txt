@@ -1,4 +1,7 @@
 qsddre_add_test(test_output SOURCES test_output.cpp LIBS qsddre::experiments)
+qsddre_add_test(test_output_ownership SOURCES test_output_ownership.cpp LIBS qsddre::experiments)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(test_output_ownership PRIVATE nlohmann_json::nlohmann_json)
 qsddre_add_test(test_metrics SOURCES test_metrics.cpp LIBS qsddre::experiments)
 qsddre_add_test(test_scenario SOURCES test_scenario.cpp LIBS qsddre::experiments)
 qsddre_add_test(test_closed_loop_runner SOURCES test_closed_loop_runner.cpp LIBS qsddre::experiments)

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""scripts/fill_report.py: --out writes a filled copy and leaves the report
+alone; --check compares every block and value not marked `host` with the
+report's text (exit 1 naming the difference); a `host` block keeps its text
+when its CSV is missing and is never compared; --results reads the CSVs from
+another directory. Each case on a scratch report with hand-written CSVs."""
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "scripts" / "fill_report.py"
+
+REPORT = """# r
+<!-- BEGIN csv results/{tag}/t.csv columns=name,error_mm -->
+old
+<!-- END -->
+error of b: <!-- value results/{tag}/t.csv column=error_mm where=name:b -->?<!-- /value --> mm
+<!-- BEGIN csv results/{tag}/missing_timing.csv host -->
+| kept | timing |
+<!-- END -->
+<!-- BEGIN csv results/{tag}/t.csv host columns=name,wall_time_s -->
+old timing
+<!-- END -->
+"""
+
+FILLED_TABLE = "| name | error_mm |\n| --- | --- |\n| a | 1.5 |\n| b | 2.25 |\n"
+
+
+def run(*args):
+    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True)
+
+
+def main():
+    failures = []
+
+    def check(condition, what):
+        if not condition:
+            failures.append(what)
+
+    with tempfile.TemporaryDirectory(dir=ROOT / "tests" / "reproduce") as scratch:
+        scratch = pathlib.Path(scratch)
+        tag = scratch.name
+        # The CSVs live in a --results directory: nothing is written under results/.
+        csv_dir = scratch / "results" / tag
+        csv_dir.mkdir(parents=True)
+        (csv_dir / "t.csv").write_text("name,error_mm,wall_time_s\na,1.5,0.1\nb,2.25,0.2\n")
+        report = scratch / "README.md"
+        report.write_text(REPORT.format(tag=tag))
+        original = report.read_text()
+
+        out = scratch / "out"
+        r = run("--results", scratch / "results", "--out", out, report)
+        check(r.returncode == 0, f"--out: exit {r.returncode}: {r.stderr}")
+        check(report.read_text() == original, "--out changed the committed report")
+        copy = out / report.resolve().relative_to(ROOT)
+        text = copy.read_text() if copy.exists() else ""
+        check(FILLED_TABLE in text, "--out: table not filled")
+        check("2.25<!-- /value -->" in text, "--out: value not filled")
+        check("| kept | timing |" in text, "a host block without its CSV lost its text")
+        check("| a | 0.1 |" in text, "a host block with its CSV was not filled")
+
+        r = run("--results", scratch / "results", "--check", report)
+        check(r.returncode == 1, f"--check of a stale report: exit {r.returncode}, want 1")
+        check("table results/" + tag + "/t.csv columns=name,error_mm" in r.stderr, "--check did not name the table")
+        check("committed '?', measured '2.25'" in r.stderr, "--check did not name the value: " + r.stderr)
+        check("wall_time_s" not in r.stderr, "--check compared a host block")
+
+        # The report as filled, with only the host block's timing changed: --check passes.
+        filled = text.replace("| a | 0.1 |", "| a | 9.9 |")
+        report.write_text(filled)
+        r = run("--results", scratch / "results", "--check", report)
+        check(r.returncode == 0, f"--check of a report equal up to host figures: exit {r.returncode}: {r.stderr}")
+
+        r = run("--bogus", report)
+        check(r.returncode != 0 and "unknown option" in r.stderr, "an unknown option was accepted")
+
+    for f in failures:
+        print("FAIL:", f, file=sys.stderr)
+    if failures:
+        sys.exit(1)
+    print("fill_report: every check passed")
+
+
+if __name__ == "__main__":
+    main()
