@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(qsddre VERSION 0.1.0 LANGUAGES C CXX)
 
 # qsddre: finite-horizon, state-dependent Riccati control toolkit.
-# Dependency direction (DESIGN.md section 1): experiments -> models -> solvers.
+# Dependency direction (docs/architecture.md, section 1): experiments -> models -> solvers.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

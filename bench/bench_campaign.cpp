@@ -1,4 +1,4 @@
-// Monte Carlo campaign throughput (issue 7): runs per second of the standard
+// Monte Carlo campaign throughput: runs per second of the standard
 // campaign (experiments/campaigns/standard.json: 10 s regulation at 1 kHz,
 // rk4) flown through the campaign executor (journal included), for the
 // issue's target configuration (sddre with lyapunov-negative on both

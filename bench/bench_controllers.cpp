@@ -1,4 +1,4 @@
-// SDDRE controller cost (issue 5): one control step of `sddre` (both
+// SDDRE controller cost: one control step of `sddre` (both
 // subsystems) with each registered Riccati solver, cold (solver state reset
 // before every step) and warm (consecutive states of a regulation flight);
 // and a whole 10 s Cobra at 1 kHz with lyapunov-negative and RK4.

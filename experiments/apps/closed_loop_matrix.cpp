@@ -1,4 +1,4 @@
-// closed_loop_matrix (issue 6): the SDDRE cascade with every registered
+// closed_loop_matrix (papers/solver-study/): the SDDRE cascade with every registered
 // Riccati solver x every integrator on the regulation and Cobra scenarios.
 #include "experiments/study/closed_loop_matrix.hpp"
 

@@ -1,4 +1,4 @@
-// integrator_study (issue 6): RK4 at several steps and CVODE (BDF, Adams) at
+// integrator_study (papers/solver-study/): RK4 at several steps and CVODE (BDF, Adams) at
 // several tolerances on the plant (open loop, spinning hover, closed loop) and
 // on the backward-integration Riccati solvers. Writes plant.csv, riccati.csv,
 // the work-precision figures, and prints the plant table.

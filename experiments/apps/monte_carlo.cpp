@@ -1,4 +1,4 @@
-// monte_carlo: Monte Carlo campaigns (issue 7). A campaign file (default
+// monte_carlo: Monte Carlo campaigns (experiments/campaigns/README.md). A campaign file (default
 // experiments/campaigns/standard.json) is a scenario plus distributions of
 // initial state, model mismatch, gusts and sensor noise; every case is flown
 // by every controller of the campaign, in parallel, and each finished run is

@@ -1,4 +1,4 @@
-// riccati_accuracy (issue 6): every registered finite-horizon Riccati solver
+// riccati_accuracy (papers/solver-study/): every registered finite-horizon Riccati solver
 // on the study's problem set over a log grid of horizons, against the long
 // double reference. Prints the per-solver, per-problem summary; writes the
 // full table (table.csv), the summary (summary.csv, summary.md), one error

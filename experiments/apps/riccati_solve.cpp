@@ -14,10 +14,10 @@
 // required except for steady-state (whose K does not depend on it).
 // --root selects a root of the CARE A^T X + X A - X B R^-1 B^T X + Q = 0
 // (paper Eq. 16): with --solver steady-state and no --F the tool is a plain
-// CARE solver (issue 3), and the anti-stabilising root (negative
+// CARE solver, and the anti-stabilising root (negative
 // semidefinite, so outside the finite-horizon solvers' PSD contract) is
 // computed by the ordered Schur method of solvers/riccati/care/care_solver.hpp.
-// Every flag and file is checked before any solve (issue 7): a bad one names
+// Every flag and file is checked before any solve: a bad one names
 // the flag or the file (and its line or shape) and exits 2, writing nothing.
 #include <CLI/CLI.hpp>
 #include <Eigen/Cholesky>

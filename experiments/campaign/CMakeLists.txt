@@ -1,4 +1,4 @@
-# Monte Carlo campaigns (issue 7): part of qsddre::experiments.
+# Monte Carlo campaigns (experiments/campaigns/README.md): part of qsddre::experiments.
 set_source_files_properties(campaign.cpp TARGET_DIRECTORY qsddre_experiments PROPERTIES COMPILE_DEFINITIONS
   "QSDDRE_CAMPAIGN_DIR=\"${PROJECT_SOURCE_DIR}/experiments/campaigns\"")
 target_sources(qsddre_experiments PRIVATE

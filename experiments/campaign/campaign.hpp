@@ -1,5 +1,5 @@
 #pragma once
-// A Monte Carlo campaign (issue 7): a base scenario plus distributions of
+// A Monte Carlo campaign: a base scenario plus distributions of
 // what varies from run to run, read from a JSON file
 // (experiments/campaigns/standard.json is the documented default; format in
 // experiments/campaigns/README.md). parse_campaign() validates every key

@@ -1,6 +1,6 @@
 #pragma once
 // One parse step for every experiment binary's CLI11 command line, so that
-// every binary answers bad flags the same way (issue 7, "Bad input"):
+// every binary answers bad flags the same way (docs/architecture.md, section 5):
 // --help prints and exits 0; an unknown flag, a missing required flag, a
 // value that does not convert or fails its check prints CLI11's message
 // (which names the flag, the value and the valid choices) and exits 2.

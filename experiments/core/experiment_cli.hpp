@@ -1,6 +1,6 @@
 #pragma once
-// Shared plumbing of every experiment binary (DESIGN.md section 4,
-// STYLE.md practice 16): parse the common options with CLI11, load and
+// Shared plumbing of every experiment binary (docs/architecture.md,
+// section 5): parse the common options with CLI11, load and
 // validate the scenario, apply the command-line overrides, echo what will run,
 // run the experiment, then print its Markdown table and write table.md,
 // table.csv, the time-series CSVs, provenance.json and the figures into the

@@ -1,5 +1,5 @@
 #pragma once
-// Writing an experiment's results (DESIGN.md section 4) into its output
+// Writing an experiment's results (docs/architecture.md, section 5) into its output
 // directory: table.md, table.csv, the extra files, provenance.json, and the
 // figures — every file atomically. Shared by every experiment binary.
 

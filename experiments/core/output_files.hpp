@@ -1,5 +1,5 @@
 #pragma once
-// Result files (DESIGN.md section 4): written to a temporary name in the same
+// Result files (docs/architecture.md, section 5): written to a temporary name in the same
 // directory and renamed into place, so that a failed run never leaves a
 // half-written file where a good one was.
 

@@ -1,4 +1,4 @@
-# The solver study (issue 6): problem set, accuracy evaluation.
+# The solver study (papers/solver-study/): problem set, accuracy evaluation.
 target_sources(qsddre_experiments PRIVATE
   breakdown_theory.cpp
   closed_loop_matrix.cpp

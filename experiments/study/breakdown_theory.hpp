@@ -1,7 +1,7 @@
 #pragma once
 // What first-order rounding theory predicts for the horizon at which each
-// finite-horizon solver stops being accurate (issue 6: "the theory's
-// prediction next to the measured breakdown horizon"), computed from the
+// finite-horizon solver stops being accurate (shown next to the measured
+// breakdown horizon in papers/solver-study/), computed from the
 // problem's Hamiltonian eigenvalues so that the study re-derives it.
 //
 // The Hamiltonian H = [[A, -S], [-Q, -A^T]], S = B R^-1 B^T, has eigenvalues

@@ -1,5 +1,5 @@
 #pragma once
-// The closed-loop matrix (issue 6): the SDDRE cascade flown with every
+// The closed-loop matrix (papers/solver-study/): the SDDRE cascade flown with every
 // registered Riccati solver (both subsystems) x every integrator, on a
 // scenario. Per flight: final position error, energy, solver failures and
 // fall-backs, wall time per simulated second, and the largest relative gain

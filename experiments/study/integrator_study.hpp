@@ -1,5 +1,5 @@
 #pragma once
-// The integrator study (issue 6): RK4 at several steps and CVODE (BDF and
+// The integrator study (papers/solver-study/): RK4 at several steps and CVODE (BDF and
 // Adams) at several tolerances, on the plant in open and closed loop and on
 // the backward-integration Riccati solvers: error against a tight reference,
 // observed order, cost per simulated second, quaternion norm drift with and

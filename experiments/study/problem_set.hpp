@@ -1,5 +1,5 @@
 #pragma once
-// The frozen-matrix problem set of the Riccati accuracy study (issue 6):
+// The frozen-matrix problem set of the Riccati accuracy study (papers/solver-study/):
 // quadrotor subsystems at sampled states, a scalar problem with an analytic
 // solution, a stiff problem, a problem on which one-shot Davison–Maki is known
 // to fail, and random stabilisable systems. Deterministic: the random systems

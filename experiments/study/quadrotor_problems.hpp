@@ -1,8 +1,8 @@
 #pragma once
 // Frozen translation and orientation subsystem problems (paper Section 6) of
 // the quadrotor at states sampled along flown trajectories — the quadrotor
-// part of the Riccati accuracy study's problem set (issue 6: "at states
-// sampled along the regulation and Cobra trajectories").
+// part of the Riccati accuracy study's problem set (states sampled along the
+// regulation and Cobra trajectories).
 //
 // A scenario is flown once with the SDDRE cascade (lyapunov-negative on both
 // subsystems, the paper's setup: 1 kHz control, RK4), logged at every control

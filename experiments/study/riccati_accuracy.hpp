@@ -1,5 +1,5 @@
 #pragma once
-// The Riccati accuracy study (issue 6): every registered finite-horizon
+// The Riccati accuracy study (papers/solver-study/): every registered finite-horizon
 // solver on every problem at every horizon, against the extended-precision
 // reference (solvers/riccati/finite_horizon/reference_solution.hpp).
 
@@ -16,7 +16,7 @@ namespace qsddre::experiments {
 /// "skipped" beyond it).
 inline constexpr int kMaxBackwardIntegrationSize = 12;
 
-/// Error threshold of "accurate" in the summary (issue 6).
+/// Error threshold of "accurate" in the summary (papers/solver-study/).
 inline constexpr double kAccurateRelativeError = 1e-8;
 
 struct AccuracyRow {

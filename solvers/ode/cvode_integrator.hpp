@@ -1,6 +1,6 @@
 #pragma once
-// SUNDIALS 6.4 CVODE behind the Integrator interface (DESIGN.md section 2,
-// STYLE.md practice 5). BDF uses Newton iteration with a dense direct linear
+// SUNDIALS 6.4 CVODE behind the Integrator interface (docs/architecture.md,
+// section 2). BDF uses Newton iteration with a dense direct linear
 // solver (SUNDenseMatrix + SUNLinSol_Dense, difference-quotient Jacobian);
 // Adams uses fixed-point iteration (non-stiff problems). All SUNDIALS objects
 // are owned RAII-style by a private workspace, created once per dimension and

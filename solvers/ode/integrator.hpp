@@ -1,5 +1,5 @@
 #pragma once
-// The integrator plug point (DESIGN.md section 2). An Integrator advances
+// The integrator plug point (docs/architecture.md, section 2). An Integrator advances
 // x' = f(t, x) from t0 to t1, in either direction of time. The base class owns
 // validation and the statistics; a concrete integrator implements do_integrate.
 // Numerical outcomes are statuses; programmer errors throw.

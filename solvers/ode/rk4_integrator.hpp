@@ -1,6 +1,6 @@
 #pragma once
 // Classical fourth-order Runge-Kutta with a fixed step and a maximum sub-step
-// (DESIGN.md section 2, STYLE.md practice 4). The interval [t0, t1] (either
+// (docs/architecture.md, section 2). The interval [t0, t1] (either
 // direction of time) is split into ceil(|t1 - t0| / max_step_s) equal steps
 // (an interval longer than max_step_s by only rounding, 1e-12 relative, is one).
 // The stages are members, resized once per dimension, so a step never

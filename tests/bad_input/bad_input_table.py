@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Every class of bad input the experiment binaries are given (issue 7,
-"Bad input"), run for real, and the table of what each gets.
+"""Every class of bad input the experiment binaries are given
+(docs/architecture.md, section 5: "Bad input"), run for real, and the table of what each gets.
 
   bad_input_table.py --bin BUILD/bin --check tests/BAD_INPUT.md   (ctest)
   bad_input_table.py --bin BUILD/bin --write tests/BAD_INPUT.md   (regenerate)

@@ -1,4 +1,4 @@
-"""The bad-input cases of monte_carlo (issue 7): every flag, --resume and merge
+"""The bad-input cases of monte_carlo: every flag, --resume and merge
 misuse, and every key of experiments/campaigns/standard.json (missing, unknown,
 wrong type, non-finite, out of range). Added to bad_input_table.py's table."""
 import json

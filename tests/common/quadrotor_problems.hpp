@@ -7,7 +7,7 @@
 //
 // Choices (documented once, here):
 // - Translation: hover assumption R(q) = I in A_t, u_t is an acceleration
-//   (B_t = [0; I], DESIGN.md section 3), D = 0.25 I kg/s, m = 0.468 kg.
+//   (B_t = [0; I], papers/nekoo2022/choices.md), D = 0.25 I kg/s, m = 0.468 kg.
 // - Orientation: the attitude block of A_o is Qv(q) = 1/2 (q0 I + [qv x]),
 //   i.e. rows/cols 2..4 of the quaternion product matrix Q(q) of Eq. (3)
 //   WITH the 1/2 of Eq. (4), so that A_o x reproduces d(qv)/dt. The rate block

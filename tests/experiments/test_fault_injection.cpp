@@ -1,4 +1,4 @@
-// Faults in flight (issue 7): the fault-injection solver wrapper, the SDDRE
+// Faults in flight: the fault-injection solver wrapper, the SDDRE
 // controller's keep-last-gain policy under injected failures (held gain
 // compared with an unfaulted controller at the last good step), and the
 // consecutive-failure limit ending a run with status solver-failure-limit.

@@ -1,4 +1,4 @@
-// monte_carlo as a real child process (issue 7): killed by SIGKILL mid-way
+// monte_carlo as a real child process: killed by SIGKILL mid-way
 // through a campaign, `--resume` finishes it with files byte-identical to an
 // uninterrupted run; the progress bar on a pseudo-terminal (runs done/total,
 // rate, time left, carriage-return redraws that fit the terminal, a complete

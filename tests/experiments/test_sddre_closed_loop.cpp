@@ -53,7 +53,7 @@ TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
     const double difference_m = max_position_difference(f.series, reference.series);
     if (f.solver_failures == 0) {
       // Same K to the solvers' own accuracy: measured max |dp| 5e-11 m for
-      // backward-cvode (rtol 1e-10) and ~1e-15 m for the closed forms and
+      // backward-cvode (at rtol 1e-10; the default is 1e-11) and ~1e-15 m for the closed forms and
       // Davison-Maki; 1e-9 m is 20x the loosest of them.
       EXPECT_LT(difference_m, 1e-9) << solver;
     }

@@ -1,4 +1,4 @@
-# Fuzz entry points (issue 7), shared by
+# Fuzz entry points (README.md here), shared by
 #  - the libFuzzer targets fuzz_<name> (QSDDRE_BUILD_FUZZERS=ON, clang; the
 #    `fuzz` preset; run by `./qsddre fuzz [SECONDS]`), and
 #  - the replay tests fuzz_replay_<name> (every preset with tests): the seed

@@ -1,5 +1,5 @@
 #pragma once
-// Fuzz entry points (issue 7): one plain function per input path, compiled
+// Fuzz entry points (tests/fuzz/README.md): one plain function per input path, compiled
 // both into a libFuzzer target (clang, -fsanitize=fuzzer; fuzz_main.cpp) and
 // into the regression replay (replay_regressions.cpp, built by every compiler
 // and preset), so an input the fuzzer found is replayed by ctest through the

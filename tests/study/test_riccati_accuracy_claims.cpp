@@ -1,4 +1,4 @@
-// The solver study's claims that are robust enough to hold in CI (issue 6),
+// The solver study's claims (papers/solver-study/) that are robust enough to hold in CI,
 // checked on a reduced grid against the long double reference.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ TEST(RiccatiAccuracyClaims, LyapunovNegativeAccurateToTenThousandSecondsOnQuadro
     if (r.solver != "lyapunov-negative") continue;
     ++checked;
     EXPECT_EQ(r.status, "success") << r.problem << " at " << r.horizon_s << " s";
-    // 1e-8: the study's definition of "accurate" (issue 6).
+    // 1e-8: the study's definition of "accurate" (riccati_accuracy.hpp).
     EXPECT_LE(r.relative_error, qe::kAccurateRelativeError) << r.problem << " at " << r.horizon_s << " s";
     EXPECT_TRUE(r.symmetric && r.positive_definite) << r.problem << " at " << r.horizon_s << " s";
   }
@@ -58,8 +58,8 @@ TEST(RiccatiAccuracyClaims, PositiveRootAndOneShotDavisonMakiReportTheirBreakdow
 TEST(RiccatiAccuracyClaims, BackwardIntegrationAgreesWithReferenceToItsTolerance) {
   for (const auto& r : study_rows()) {
     if (r.solver.rfind("backward-", 0) != 0 || r.status != "success") continue;
-    // Default rtol 1e-10 (cvode) / step 1e-3 s (rk4): a global error within
-    // 1e-6 (10^4 x rtol, the accumulation over a stiff decay) is their promise.
+    // Default rtol 1e-11 (cvode) / max step 1e-4 s (rk4): a global error within
+    // 1e-6 (10^5 x rtol, the accumulation over a stiff decay) is their promise.
     EXPECT_LE(r.relative_error, 1e-6) << r.solver << " on " << r.problem << " at " << r.horizon_s << " s";
   }
 }

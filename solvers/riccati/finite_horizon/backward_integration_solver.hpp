@@ -17,9 +17,10 @@
 //                   the tight one; rho >= 2 is assumed: estimate = the
 //                   difference. Tolerance proportionality weakens near
 //                   CVODE's rounding floor (rtol <~ 1e-12). CVODE's global
-//                   error is ~10-30x rtol, so at the default rtol = 1e-10 the
-//                   estimate is near the 1e-8 acceptance threshold and the
-//                   fast orientation subsystem is reported InaccurateResult.
+//                   error is ~10-30x rtol: at rtol = 1e-10 the estimate is
+//                   near the 1e-8 acceptance threshold and the fast
+//                   orientation subsystem is reported InaccurateResult, which
+//                   is why the default rtol is 1e-11 (relative_tolerance).
 // An estimate above options.max_error_estimate is InaccurateResult (typical:
 // a stiff problem with too long a step); an integrator failure is
 // IntegratorFailure carrying the integrator's message. The integrators, their

@@ -1,5 +1,5 @@
 #pragma once
-// The finite-horizon Riccati plug point (DESIGN.md section 2).
+// The finite-horizon Riccati plug point (docs/architecture.md, section 2).
 //
 // Input: a frozen problem (A, B, Q, R, F) and a horizon tau = tf - t >= 0.
 // Output: the symmetric K(t) of the differential Riccati equation

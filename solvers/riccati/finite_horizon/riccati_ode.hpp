@@ -1,6 +1,6 @@
 #pragma once
-// The differential Riccati equation as an ODE in tau = tf - t (STYLE.md
-// practice 6): with K(t) = P(tf - t), paper Eq. (15) becomes
+// The differential Riccati equation as an ODE in tau = tf - t
+// (docs/architecture.md, section 4): with K(t) = P(tf - t), paper Eq. (15) becomes
 //
 //     dP/dtau = Q + P A + A^T P - P S P,   P(0) = F,   S = B R^-1 B^T,
 //

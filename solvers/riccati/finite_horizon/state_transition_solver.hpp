@@ -6,7 +6,7 @@
 // is dP/dtau = Q + P A + A^T P - P S P, S = B R^-1 B^T. Writing P = Y X^-1
 // with
 //     d/dtau [X; Y] = Hf [X; Y],   Hf = [[-A, S], [Q, A^T]] = -H,
-//     H = [[A, -S], [-Q, -A^T]]    (the Hamiltonian of DESIGN.md),
+//     H = [[A, -S], [-Q, -A^T]]    (the CARE Hamiltonian, Eq. 16),
 // gives dP/dtau = Y' X^-1 - Y X^-1 X' X^-1 = Q + A^T P + P A - P S P, so
 //     [X; Y] = exp(-H tau) [I; F],   K = Y X^-1.
 //

@@ -41,7 +41,8 @@ TEST(ClosedForm, NewtonWarmStartAlongTrajectoryEqualsCold) {
       const auto rcold = cold->solve(p, std::min(tau, 1.0));
       ASSERT_TRUE(rw.ok()) << name << " step " << step << ": " << rw.message;
       ASSERT_TRUE(rcold.ok()) << rcold.message;
-      // Issue 3: warm result equals the cold one to 1e-10 relative.
+      // 1e-10 relative: warm and cold are both backward stable and the
+      // subsystems well conditioned (CARE residuals ~1e-15).
       EXPECT_TRUE(qsddre::testing::matrices_near(rw.K, rcold.K, 1e-10)) << name << " step " << step;
     }
     const auto& c = warm->counters();
@@ -69,7 +70,7 @@ TEST(ClosedForm, SignFunctionRouteEqualsSchurRoute) {
       const auto r_schur = schur->solve(p, tau);
       ASSERT_TRUE(r_sign.ok()) << name << " step " << step << ": " << r_sign.message;
       ASSERT_TRUE(r_schur.ok()) << r_schur.message;
-      // Issue 3's warm-vs-cold tolerance: both are backward stable, the
+      // 1e-10 relative, as warm vs cold: both are backward stable, the
       // subsystems are well conditioned (CARE residuals ~1e-15).
       EXPECT_TRUE(qsddre::testing::matrices_near(r_sign.K, r_schur.K, 1e-10)) << name << " step " << step;
       EXPECT_FALSE(r_sign.diagnostics.fell_back) << name << " step " << step << ": the sign iteration converged";

@@ -25,7 +25,8 @@ namespace rc = qsddre::riccati;
 // K(0) = F, the DRE residual and the finite-horizon analytic checks do not
 // apply to them; they get the steady-state checks instead.
 const std::set<std::string> kInfiniteHorizonBaselines = {"steady-state"};
-// Solvers whose exponentials grow with the horizon (DESIGN.md section 3): past
+// Solvers whose exponentials grow with the horizon (docs/architecture.md,
+// section 4): past
 // some horizon they may fail, but only with a breakdown status, never with a
 // wrong number; up to 1 s they must succeed.
 const std::set<std::string> kLongHorizonBreakdown = {"lyapunov-positive", "state-transition"};
@@ -169,7 +170,8 @@ TEST_P(EverySolver, ConvergesToCareRootAsHorizonGrows) {
 }
 
 TEST_P(EverySolver, ScalarAnalyticSolution) {
-  // 1e-12 relative (issue 3) is below the default tolerances of the
+  // 1e-12 relative (the closed forms reach it: only rounding in exp and one
+  // division on a scalar) is below the default tolerances of the
   // tolerance-driven solvers: ask them for it (rtol 1e-14 and a 1e-4 s
   // maximum step; the closed forms ignore these options).
   rc::RiccatiSolverOptions accurate;
@@ -186,7 +188,7 @@ TEST_P(EverySolver, ScalarAnalyticSolution) {
       if (is_baseline(name())) {
         ASSERT_TRUE(res.ok()) << res.message;
         const double k_plus = scalar_analytic(a, b, q, r, f, 1e3);   // tau -> infinity
-        EXPECT_NEAR(res.K(0, 0), k_plus, 1e-12 * std::abs(k_plus));  // 1e-12 relative (issue 3)
+        EXPECT_NEAR(res.K(0, 0), k_plus, 1e-12 * std::abs(k_plus));  // 1e-12 relative, as above
         continue;
       }
       ASSERT_TRUE(res.ok()) << "tau " << tau << ": " << res.message;

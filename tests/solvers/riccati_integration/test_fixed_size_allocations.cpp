@@ -1,5 +1,5 @@
 // The fixed-size (6 x 3) path allocates nothing per call after construction
-// (STYLE.md practice 7): global operator new is counted in this binary.
+// (docs/architecture.md, section 5): global operator new is counted in this binary.
 // backward-cvode included: CVodeReInit + CVode on the reused memory do not
 // allocate either.
 #include <gtest/gtest.h>

@@ -47,7 +47,8 @@ TEST(ScalarAnalytic, DavisonMakiOneShotAndSteppedTo1e12) {
         ASSERT_TRUE(r.ok()) << solver.name() << " tau " << tau << ": " << r.message;
         const double exact = c.exact(tau);
         // Exact for frozen matrices: only rounding in exp and one division
-        // remain (issue 3 asks for 1e-12 relative).
+        // remain; 1e-12 relative (~5000 eps) leaves room for the rounding of
+        // exp at the longest horizons.
         EXPECT_NEAR(r.K(0, 0), exact, 1e-12 * std::abs(exact)) << solver.name() << " a=" << c.a << " tau=" << tau;
         EXPECT_LE(r.diagnostics.error_estimate, 1e-12) << solver.name();
       }
