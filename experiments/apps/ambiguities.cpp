@@ -89,19 +89,16 @@ qe::ExperimentOutput run(const qe::Scenario& regulation, const qe::ExperimentOpt
     const auto& fr = row.regulation;
     const auto& fc = row.cobra;
     if (row.controller != "pd")
-      out.table.add_row({row.name, row.controller, qe::reported_status(fr),
-                         qe::reported_metric(fr, fr.metrics.position_error_mm, 4),
+      out.table.add_row({row.name, row.controller, qe::reported_status(fr), qe::reported_position_error(fr, 4),
                          qe::reported_metric(fr, fr.metrics.energy, 6), qe::reported_status(fc),
-                         qe::reported_metric(fc, fc.metrics.position_error_mm, 4),
-                         qe::reported_metric(fc, fc.metrics.peak_pitch_deg, 4),
+                         qe::reported_position_error(fc, 4), qe::reported_metric(fc, fc.metrics.peak_pitch_deg, 4),
                          qe::reported_metric(fc, fc.metrics.altitude_loss_m, 4), row.description});
     if (row.name == "baseline" || is_literal(row.name) || row.name == "b_t_force") {
       const auto paper = qe::paper::table_i(row.controller);
       table_i.add_row({row.controller, row.name == "baseline" ? "default" : row.name, qe::reported_status(fr),
-                       qe::reported_metric(fr, fr.metrics.position_error_mm, 4),
-                       paper ? qe::Table::number(paper->position_error_mm, 6) : "",
+                       qe::reported_position_error(fr, 4), paper ? qe::Table::number(paper->position_error_mm, 6) : "",
                        qe::reported_metric(fr, fr.metrics.energy, 6), paper ? qe::Table::number(paper->energy, 6) : "",
-                       qe::reported_status(fc), qe::reported_metric(fc, fc.metrics.position_error_mm, 4),
+                       qe::reported_status(fc), qe::reported_position_error(fc, 4),
                        row.controller == "sddre" ? qe::Table::number(qe::paper::kCobraSddrePositionErrorMm, 3) : ""});
     }
     if (!fr.message.empty())
@@ -142,7 +139,8 @@ qe::ExperimentOutput run(const qe::Scenario& regulation, const qe::ExperimentOpt
     const auto cell = [&](const Row* r) {
       if (r == nullptr) return std::string("-");
       const qe::FlightOutcome& f = n.cobra ? r->cobra : r->regulation;
-      return qe::reported_metric(f, f.metrics.*n.metric, n.metric == &qe::FlightMetrics::energy ? 6 : 4);
+      return n.metric == &qe::FlightMetrics::energy ? qe::reported_metric(f, f.metrics.energy, 6)
+                                                    : qe::reported_position_error(f, 4);
     };
     closest.add_row({n.controller, n.label, qe::Table::number(n.paper, 6), cell(fallback),
                      literal ? literal->name : "-", cell(literal), best->name == "baseline" ? "default" : best->name,

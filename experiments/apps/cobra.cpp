@@ -89,7 +89,7 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
     const auto metric = [&](double value) { return qe::reported_metric(f, value, 4); };
     std::vector<std::string> row = {name, f.plant == qsddre::control::PlantKind::Quaternion ? "quaternion" : "euler",
                                     qe::reported_status(f), qe::Table::number(f.stop_time_s, 4),
-                                    metric(m.position_error_mm)};
+                                    qe::reported_position_error(f, 4)};
     if (paper_run) row.push_back(name == "sddre" ? qe::Table::number(qe::paper::kCobraSddrePositionErrorMm, 3) : "");
     for (auto cell :
          {metric(m.peak_pitch_deg), metric(m.min_altitude_m), metric(m.altitude_loss_m), metric(m.peak_thrust_n),

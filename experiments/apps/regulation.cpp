@@ -60,7 +60,7 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
     const qe::FlightOutcome f = qe::fly(scenario, name);
     const auto metric = [&](double value, int digits) { return qe::reported_metric(f, value, digits); };
     std::vector<std::string> row = {name, f.plant == qsddre::control::PlantKind::Quaternion ? "quaternion" : "euler",
-                                    qe::reported_status(f), metric(f.metrics.position_error_mm, 4)};
+                                    qe::reported_status(f), qe::reported_position_error(f, 4)};
     if (paper_run) row.push_back(paper(name, &qe::paper::TableIRow::position_error_mm));
     row.push_back(metric(f.metrics.energy, 6));
     if (paper_run) row.push_back(paper(name, &qe::paper::TableIRow::energy));

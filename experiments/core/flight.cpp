@@ -127,10 +127,14 @@ std::string reported_status(const FlightOutcome& f) {
 }
 
 std::string reported_metric(const FlightOutcome& f, double value, int significant) {
-  if (!diverged(f) || !std::isfinite(value) || value == 0.0) return Table::number(value, significant);
+  return diverged(f) ? "-" : Table::number(value, significant);
+}
+
+std::string reported_position_error(const FlightOutcome& f, int significant) {
+  const double value = f.metrics.position_error_mm;
+  if (!diverged(f) || !std::isfinite(value)) return Table::number(value, significant);
   char cell[32];
-  std::snprintf(cell, sizeof cell, "~%.0e",
-                std::copysign(std::pow(10.0, std::round(std::log10(std::abs(value)))), value));
+  std::snprintf(cell, sizeof cell, "~%.0e", std::pow(10.0, std::round(std::log10(value))));
   return cell;
 }
 

@@ -62,16 +62,19 @@ struct FlightConditions {
 
 /// A flight that runs to its end but stops farther than this from the target
 /// has diverged: its metrics are decided by how rounding differs between
-/// builds (a chaotic flight), so tables report it by status and order of
-/// magnitude only.
+/// builds (a chaotic flight: peak pitch 175 deg in one build, 82 in another),
+/// so tables report it by its status and the order of magnitude of its
+/// final error only.
 inline constexpr double kDivergedPositionErrorMm = 1000.0;
 
 [[nodiscard]] bool diverged(const FlightOutcome& flight);
 /// The status cell of a table: "diverged" for a diverged flight, else the run status.
 [[nodiscard]] std::string reported_status(const FlightOutcome& flight);
-/// A metric's cell: `significant` digits, or for a diverged flight only its
-/// order of magnitude ("~1e+05").
+/// A metric's cell: `significant` digits, or "-" for a diverged flight.
 [[nodiscard]] std::string reported_metric(const FlightOutcome& flight, double value, int significant);
+/// The final position error's cell: `significant` digits, or for a diverged
+/// flight its order of magnitude ("~1e+05").
+[[nodiscard]] std::string reported_position_error(const FlightOutcome& flight, int significant);
 
 /// The closed-loop options of a scenario (rates, tf, integrator, max step).
 [[nodiscard]] ClosedLoopOptions closed_loop_options(const Scenario& scenario);
