@@ -1,5 +1,5 @@
 // Riccati building blocks and every registered finite-horizon solver, with
-// SLICOT's SB02MD / SB03MD on the same inputs in the same binary (so ratios
+// SLICOT's SB02MD / SB02OD / SB03MD on the same inputs in the same binary (so ratios
 // are measured in one run; the host switches speed states, see README.md).
 //
 // Suites are stamped per registered solver at start-up (iterating the
@@ -21,11 +21,14 @@
 #include <string>
 #include <vector>
 
+#include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/extended_pencil_care.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/quadrotor_problems.hpp"
 #include "tests/common/slicot.hpp"
+#include "tests/common/slicot_care.hpp"
 
 namespace {
 
@@ -128,13 +131,13 @@ void solver_warm_dynamic(benchmark::State& state, std::string name, int n, doubl
 // ---- building blocks and SLICOT on the same inputs ----
 
 struct CareInput {
-  MatrixXd A, S, Q;
+  MatrixXd A, S, Q, B, R;
 };
 CareInput care_input(const std::string& which) {
   const auto p = which == "translation"   ? qt::to_dynamic(qt::translation_problem())
                  : which == "orientation" ? qt::to_dynamic(qt::orientation_hover())
                                           : qt::random_stabilizable_problem(std::stoi(which), std::stoi(which) / 2, 7);
-  return {p.A, qt::input_weight_s(p.B, p.R), p.Q};
+  return {p.A, qt::input_weight_s(p.B, p.R), p.Q, p.B, p.R};
 }
 
 // care-schur: the defaults (dgebal/dgebak around dgees; a problem of
@@ -163,7 +166,7 @@ void care_newton_trajectory(benchmark::State& state) {
   std::vector<CareInput> samples;
   for (int k = 0; k < 4000; ++k) {
     const auto p = qt::to_dynamic(qt::orientation_along_trajectory(1e-3 * k));
-    samples.push_back({p.A, qt::input_weight_s(p.B, p.R), p.Q});
+    samples.push_back({p.A, qt::input_weight_s(p.B, p.R), p.Q, p.B, p.R});
   }
   rc::CareSolver care(6);
   MatrixXd X(6, 6), X_previous(6, 6);
@@ -192,6 +195,48 @@ void slicot_sb02md(benchmark::State& state, std::string which) {
     benchmark::DoNotOptimize(ws.solve(in.A, in.S, in.Q, true, rcond));
   }
   state.counters["residual"] = check.relative_residual(in.A, in.S, in.Q, ws.q);
+}
+
+// care-pencil: the extended (2n + m) pencil, QZ by dgges with ordering
+// (extended_pencil_care.hpp); slicot-sb02od: SLICOT's extended-pencil method
+// on the same B, R (JOBB = 'B'). Both allocate their workspace per call.
+void care_pencil(benchmark::State& state, std::string which) {
+  const CareInput in = care_input(which);
+  rc::ExtendedPencilCare pencil;
+  MatrixXd X(in.A.rows(), in.A.rows());
+  rc::CareReport report;
+  for (auto _ : state) {
+    report = pencil.solve(in.A, in.B, in.Q, in.R, {}, X);
+    benchmark::DoNotOptimize(X.data());
+  }
+  rc::CareSolver check;
+  state.counters["residual"] = check.relative_residual(in.A, in.S, in.Q, X);
+  if (!report.ok()) state.SetLabel(report.message);
+}
+
+void slicot_sb02od(benchmark::State& state, std::string which) {
+  const CareInput in = care_input(which);
+  qt::Sb02odResult result;
+  for (auto _ : state) {
+    result = qt::slicot_sb02od(in.A, in.B, in.Q, in.R, true);
+    benchmark::DoNotOptimize(result.X.data());
+  }
+  rc::CareSolver check;
+  state.counters["residual"] = check.relative_residual(in.A, in.S, in.Q, result.X);
+}
+
+// care-driver: the CARE driver with method auto (Schur here: R = I is well
+// conditioned) plus the condition number and FERR estimate it attaches to the root.
+void care_driver(benchmark::State& state, std::string which) {
+  const CareInput in = care_input(which);
+  rc::CareDriver driver;
+  rc::CareSolution solution;
+  for (auto _ : state) {
+    solution = driver.solve(in.A, in.B, in.Q, in.R, {});
+    benchmark::DoNotOptimize(solution.X.data());
+  }
+  state.counters["ferr"] = solution.forward_error_bound();
+  state.counters["lyapunov_solves"] = solution.condition.lyapunov_solves;
 }
 
 MatrixXd lyapunov_matrix(const std::string& which) {  // the closed-loop matrix of the CARE input
@@ -267,6 +312,9 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("care-schur-unbalanced/" + suffix).c_str(), care_schur, which, rc::Balancing::Off,
                                  rc::Decoupling::Off);
     benchmark::RegisterBenchmark(("slicot-sb02md/" + suffix).c_str(), slicot_sb02md, which);
+    benchmark::RegisterBenchmark(("care-pencil/" + suffix).c_str(), care_pencil, which);
+    benchmark::RegisterBenchmark(("slicot-sb02od/" + suffix).c_str(), slicot_sb02od, which);
+    benchmark::RegisterBenchmark(("care-driver/" + suffix).c_str(), care_driver, which);
     benchmark::RegisterBenchmark(("lyapunov-bartels-stewart/" + suffix).c_str(), lyapunov_bartels_stewart, which);
     benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);
   }

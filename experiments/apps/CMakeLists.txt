@@ -15,3 +15,10 @@ qsddre_add_experiment(cobra cobra.cpp)
 qsddre_add_experiment(ambiguities ambiguities.cpp)
 qsddre_add_experiment(closed_loop_matrix closed_loop_matrix.cpp)
 qsddre_add_experiment(monte_carlo monte_carlo.cpp)
+
+# carex_table compares with SLICOT (SB02MD, SB02OD, SB02QD, BB01AD), as the tests do.
+find_library(QSDDRE_EXPERIMENT_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
+find_package(BLAS REQUIRED)
+qsddre_add_experiment(carex_table carex_table.cpp)
+target_link_libraries(carex_table PRIVATE ${QSDDRE_EXPERIMENT_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES}
+  gfortran)

@@ -1,37 +1,41 @@
-// riccati_solve: one finite-horizon Riccati solve from matrix files.
+// riccati_solve: one finite-horizon Riccati solve, or one CARE, from matrix files.
 //
 //   riccati_solve --solver NAME --A a.txt --B b.txt --Q q.txt --R r.txt
 //                 [--F f.txt] [--horizon SECONDS] [--out k.txt]
-//                 [--root stabilizing|anti-stabilizing]
+//                 [--root stabilizing|anti-stabilizing] [--method auto|schur|pencil|sign]
 //
 // Reads the plain-text format of numpy.savetxt / Octave `save -ascii`
 // (experiments/core/matrix_file.hpp), prints K (%.17g, same format) to stdout
 // or writes it atomically to --out, and the status and diagnostics to stderr.
 // Exit codes: 0 success; 1 a numerical failure status of the solver; 2
 // unusable input (missing or malformed file, wrong shapes, non-finite or
-// indefinite weights, unknown solver, missing --horizon, bad options).
+// (for the finite-horizon solvers) indefinite weights, unknown solver, missing
+// --horizon, bad options).
 // Choices: F defaults to zeros (the cost has no terminal term); --horizon is
 // required except for steady-state (whose K does not depend on it).
-// --root selects a root of the CARE A^T X + X A - X B R^-1 B^T X + Q = 0
-// (paper Eq. 16): with --solver steady-state and no --F the tool is a plain
-// CARE solver, and the anti-stabilising root (negative
-// semidefinite, so outside the finite-horizon solvers' PSD contract) is
-// computed by the ordered Schur method of solvers/riccati/care/care_solver.hpp.
+// With --solver steady-state and no --F the tool is a plain CARE solver
+// A^T X + X A - X B R^-1 B^T X + Q = 0 (paper Eq. 16), by the CARE driver of
+// solvers/riccati/care/care_driver.hpp: --root picks the stabilising (default)
+// or anti-stabilising root, --method the method (auto: Hamiltonian Schur when
+// R is well conditioned, the extended-pencil QZ method otherwise), and the
+// report adds the method used, the condition number and the forward error
+// bound (FERR), which decides success. Q and R need only be symmetric there
+// (R nonsingular): an indefinite Q is a CARE like any other.
 // Every flag and file is checked before any solve: a bad one names
 // the flag or the file (and its line or shape) and exits 2, writing nothing.
 #include <CLI/CLI.hpp>
-#include <Eigen/Cholesky>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/matrix_file.hpp"
 #include "experiments/core/output_files.hpp"
-#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace {
@@ -98,30 +102,38 @@ rc::DynamicProblem read_problem(const MatrixPaths& paths) {
   return p;
 }
 
-/// --root: the requested CARE root by the ordered Schur method.
-int solve_care(const rc::DynamicProblem& p, rc::RootSign root, Eigen::MatrixXd& X) {
-  const Eigen::MatrixXd S = p.B * p.R.llt().solve(p.B.transpose());  // S = B R^-1 B^T, R > 0 checked
-  rc::CareOptions options;
+/// The CARE path (steady-state, no --F): the driver's root, method, condition and FERR.
+int solve_care(const rc::DynamicProblem& p, rc::RootSign root, rc::CareAlgorithm method, Eigen::MatrixXd& X) {
+  rc::CareDriverOptions options;
   options.root = root;
-  rc::CareSolver care(p.A.rows());
-  X.resize(p.A.rows(), p.A.rows());
-  const rc::CareReport report = care.solve_schur(p.A, S, p.Q, options, X);
-  std::fprintf(stderr, "solver: care-schur (%s root)\nstatus: %s\n",
+  options.algorithm = method;
+  rc::CareDriver driver;
+  const rc::CareSolution solution = driver.solve(p.A, p.B, p.Q, p.R, options);  // throws on bad data
+  const rc::CareReport& report = solution.report;
+  std::fprintf(stderr, "solver: care-%s (%s root)\nstatus: %s\n", std::string(rc::to_string(solution.method)).c_str(),
                root == rc::RootSign::Stabilizing ? "stabilizing" : "anti-stabilizing",
                std::string(rc::to_string(report.status)).c_str());
   if (!report.message.empty()) std::fprintf(stderr, "message: %s\n", report.message.c_str());
-  std::fprintf(stderr, "decoupled_groups: %d (%d copied from an identical group)\nnewton_refinement_steps: %d\n",
-               report.decoupled_groups, report.repeated_groups, report.refinement_steps);
+  std::fprintf(stderr, "method: %s (requested %s%s)\n", std::string(rc::to_string(solution.method)).c_str(),
+               std::string(rc::to_string(method)).c_str(), solution.tried_both ? ", both methods tried" : "");
+  auto line = [](const char* name, double value) {
+    if (value == value) std::fprintf(stderr, "%s: %.6g\n", name, value);  // skip NaN = not computed
+  };
+  line("rcond_r", solution.rcond_r);
+  line("condition_number", solution.condition_number());
+  line("forward_error_bound", solution.forward_error_bound());
+  line("sep", solution.condition.sep);
+  if (solution.method == rc::CareAlgorithm::Schur)
+    std::fprintf(stderr, "decoupled_groups: %d (%d copied from an identical group)\nnewton_refinement_steps: %d\n",
+                 report.decoupled_groups, report.repeated_groups, report.refinement_steps);
   rc::RiccatiDiagnostics d;
   d.relative_residual = d.care_relative_residual = report.relative_residual;
   d.rcond_u11 = report.rcond_u11;
   d.closed_loop_spectral_abscissa = report.closed_loop_spectral_abscissa;
+  d.iterations = report.iterations;
   print_diagnostics(d);
-  if (!report.ok()) return is_input_status(report.status) ? kUnusableInput : kNumericalFailure;
-  if (!X.allFinite()) {
-    std::fprintf(stderr, "message: the CARE root has a non-finite entry\n");
-    return kNumericalFailure;
-  }
+  if (!report.ok()) return kNumericalFailure;
+  X = solution.X;
   return kSuccess;
 }
 
@@ -141,18 +153,20 @@ int main(int argc, char** argv) {
       "Exit 0 success, 1 numerical failure, 2 unusable input.",
       "riccati_solve"};
   MatrixPaths paths;
-  std::string solver_name, out_path, root;
+  std::string solver_name, out_path, root, method;
   std::optional<double> horizon_s;
   app.add_option("--solver", solver_name, "registered solver: " + registry.joined_names())->required();
   app.add_option("--A", paths.A, "state matrix A (n x n)")->required();
   app.add_option("--B", paths.B, "input matrix B (n x m)")->required();
-  app.add_option("--Q", paths.Q, "state weight Q (n x n, symmetric PSD)")->required();
-  app.add_option("--R", paths.R, "input weight R (m x m, symmetric PD)")->required();
+  app.add_option("--Q", paths.Q, "state weight Q (n x n, symmetric; PSD for the finite-horizon solvers)")->required();
+  app.add_option("--R", paths.R, "input weight R (m x m, symmetric; PD for the finite-horizon solvers)")->required();
   app.add_option("--F", paths.F, "terminal weight F = K(tf) (n x n, symmetric PSD; default zeros)");
   app.add_option("--horizon", horizon_s, "tf - t in seconds (required except for steady-state)");
   app.add_option("--out", out_path, "write K here (atomically) instead of stdout");
   app.add_option("--root", root, "CARE root (with --solver steady-state, no --F): stabilizing|anti-stabilizing")
       ->check(CLI::IsMember({"stabilizing", "anti-stabilizing"}));
+  app.add_option("--method", method, "CARE method (with --solver steady-state, no --F): auto|schur|pencil|sign")
+      ->check(CLI::IsMember({"auto", "schur", "pencil", "sign"}));
   if (const auto exit_code = ex::parse_command_line(app, argc, argv, "riccati_solve", std::cout, std::cerr))
     return *exit_code;
 
@@ -165,6 +179,9 @@ int main(int argc, char** argv) {
   }
   if (!root.empty() && (solver_name != "steady-state" || !paths.F.empty()))
     return fail("--root " + root + " selects a root of the CARE: it needs --solver steady-state and no --F");
+  if (!method.empty() && (solver_name != "steady-state" || !paths.F.empty()))
+    return fail("--method " + method + " selects the CARE method: it needs --solver steady-state and no --F");
+  const bool care_path = solver_name == "steady-state" && paths.F.empty();
   if (!horizon_s && solver_name != "steady-state")
     return fail("--horizon is required for the finite-horizon solver '" + solver_name + "'");
   if (horizon_s) {
@@ -181,16 +198,21 @@ int main(int argc, char** argv) {
   } catch (const ex::MatrixFileError& e) {
     return fail(e.what());
   }
-  rc::RiccatiResult<Eigen::Dynamic> checked;
-  if (!rc::validate_problem(problem, horizon_s.value_or(0.0), checked))
-    return fail(std::string(rc::to_string(checked.status)) + ": " + checked.message);
-
   Eigen::MatrixXd K;
-  if (!root.empty()) {
-    const int code =
-        solve_care(problem, root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing, K);
+  if (care_path) {  // the CARE driver checks its own data (symmetric Q, R; no definiteness needed)
+    const auto sign = root == "anti-stabilizing" ? rc::RootSign::AntiStabilizing : rc::RootSign::Stabilizing;
+    const auto algorithm = rc::care_algorithm_from_string(method.empty() ? "auto" : method);
+    int code = kNumericalFailure;
+    try {
+      code = solve_care(problem, sign, *algorithm, K);
+    } catch (const std::invalid_argument& e) {
+      return fail(e.what());
+    }
     if (code != kSuccess) return code;
   } else {
+    rc::RiccatiResult<Eigen::Dynamic> checked;
+    if (!rc::validate_problem(problem, horizon_s.value_or(0.0), checked))
+      return fail(std::string(rc::to_string(checked.status)) + ": " + checked.message);
     const auto result = solver->solve(problem, horizon_s.value_or(0.0));
     std::fprintf(stderr, "solver: %s\nstatus: %s\n", std::string(solver->name()).c_str(),
                  std::string(rc::to_string(result.status)).c_str());

@@ -2,7 +2,10 @@
 # declarations), the kernels care/, lyapunov/ and exponential/, then
 # finite_horizon/ (the plug point, the solvers and their registry).
 target_sources(qsddre_solvers PRIVATE
+  care/care_condition.cpp
+  care/care_driver.cpp
   care/care_solver.cpp
+  care/extended_pencil_care.cpp
   care/care_root_tracker.cpp
   care/sign_function_care.cpp
   exponential/matrix_exponential.cpp

@@ -190,6 +190,11 @@ args, files = riccati(['--root', 'stabilizing'])
 case('--root without steady-state', 'riccati_solve', args, 'it needs --solver steady-state and no --F', files)
 args, files = riccati(['--root', 'stabilizing', '--F', '@TMP@/q.txt'], solver='steady-state', horizon=None)
 case('--root with --F', 'riccati_solve', args, 'it needs --solver steady-state and no --F', files)
+args, files = riccati(['--method', 'newton'], solver='steady-state', horizon=None)
+case('unknown --method', 'riccati_solve', args, '--method: newton not in {auto,schur,pencil,sign}', files)
+args, files = riccati(['--method', 'pencil'])
+case('--method without steady-state', 'riccati_solve', args, 'selects the CARE method: it needs --solver steady-state',
+     files)
 args, files = riccati(['--out', '@TMP@/no_dir/k.txt'])
 case('--out in a missing directory', 'riccati_solve', args, 'no_dir does not exist', files)
 args, files = riccati(['--out', '@TMP@'])
@@ -226,6 +231,11 @@ for cls, replace, extra_files, excerpt in MATRIX_CASES:
         extra_args = ['--F', '@TMP@/' + replace.pop('--F')]
     args, files = riccati(extra_args, files=extra_files, replace=replace)
     case(cls, 'riccati_solve', args, excerpt, files)
+# The CARE path (steady-state, no --F) needs Q, R symmetric only (the CARE driver checks them).
+args, files = riccati([], files={'a2.txt': '0 1\n0 0\n', 'b2.txt': '0\n1\n', 'q_asym.txt': '1 1\n0 1\n'},
+                      solver='steady-state', horizon=None,
+                      replace={'--A': 'a2.txt', '--B': 'b2.txt', '--Q': 'q_asym.txt', '--R': 'r.txt'})
+case('CARE: Q not symmetric', 'riccati_solve', args, 'Q is not symmetric', files)
 
 # ---- monte_carlo: flags, --resume, merge, campaign files (monte_carlo_cases.py) ----
 monte_carlo_cases.add(case, edited, STANDARD, REGULATION)

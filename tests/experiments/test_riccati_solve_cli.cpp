@@ -171,7 +171,7 @@ TEST_F(RiccatiSolveCli, RootSelectsTheStabilizingOrAntiStabilizingCareRoot) {
   write("b.txt", "1\n");
   write("q.txt", "3\n");
   write("r.txt", "1\n");
-  // Without --root, steady-state is the stabilizing root through the finite-horizon interface.
+  // Without --root, the CARE path gives the stabilizing root.
   ASSERT_EQ(run("--solver steady-state " + scalar_inputs()), 0) << err_;
   EXPECT_NEAR(qsddre::experiments::parse_matrix_text(out_, "stdout")(0, 0), -2 + std::sqrt(7.0), 1e-13);
 }
@@ -182,6 +182,37 @@ TEST_F(RiccatiSolveCli, RootNeedsSteadyStateWithoutF) {
   EXPECT_EQ(run("--solver steady-state --root stabilizing --F " + path("f.txt") + " " + scalar_inputs()), 2);
   EXPECT_NE(err_.find("needs --solver steady-state and no --F"), std::string::npos) << err_;
   EXPECT_TRUE(out_.empty());
+}
+
+// CAREX 2.5 (Laub 1992, an H-infinity-type CARE): indefinite Q, A = [[3 - e,
+// 1], [4, 2 - e]], B = (1, 1)^T, R = 1, Q = [[4e - 11, 2e - 5], [2e - 5, 2e -
+// 2]], X = [[2, 1], [1, 1]] for every e; Hamiltonian eigenvalues +-e +- i.
+TEST_F(RiccatiSolveCli, CarePathAcceptsIndefiniteQAndReportsMethodConditionAndFerr) {
+  write("a.txt", "2 1\n4 1\n");
+  write("b.txt", "1\n1\n");
+  write("q.txt", "-7 -3\n-3 0\n");  // e = 1: eigenvalues -8.1, 1.1
+  write("r.txt", "1\n");
+  for (const char* method : {"auto", "schur", "pencil", "sign"}) {
+    ASSERT_EQ(run("--solver steady-state --method " + std::string(method) + " " + scalar_inputs()), 0) << err_;
+    const auto X = qsddre::experiments::parse_matrix_text(out_, "stdout");
+    // Well conditioned (condition number ~9): rounding only, 10 eps of max|X| = 2 allows for the method.
+    const Eigen::Matrix2d exact{{2.0, 1.0}, {1.0, 1.0}};
+    EXPECT_LE((X - exact).cwiseAbs().maxCoeff(), 1e-14) << method;
+    const std::string used = std::string(method) == "auto" ? "schur" : method;
+    EXPECT_NE(err_.find("method: " + used + " (requested " + method), std::string::npos) << err_;
+    EXPECT_NE(err_.find("condition_number: "), std::string::npos) << err_;
+    EXPECT_NE(err_.find("forward_error_bound: "), std::string::npos) << err_;
+  }
+  // e = 0: the eigenvalues +-i are on the imaginary axis (a defective pair):
+  // a failure status naming the axis, exit 1, nothing on stdout.
+  write("a.txt", "3 1\n4 2\n");
+  write("q.txt", "-11 -5\n-5 -2\n");
+  EXPECT_EQ(run("--solver steady-state " + scalar_inputs()), 1) << err_;
+  EXPECT_NE(err_.find("status: hamiltonian-imaginary-axis"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty());
+  // The finite-horizon solvers still refuse the indefinite Q, saying why.
+  EXPECT_EQ(run("--solver lyapunov-negative --horizon 1 " + scalar_inputs()), 2) << err_;
+  EXPECT_NE(err_.find("the CARE alone accepts an indefinite Q"), std::string::npos) << err_;
 }
 
 }  // namespace

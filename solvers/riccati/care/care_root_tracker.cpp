@@ -19,8 +19,13 @@ bool CareRootTracker<N, M>::same_as_last(const Problem& p) const {
 template <int N, int M>
 CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S) {
   const SignCareReport sign = sign_.solve(p.A, S, p.Q, options_);
-  if (!sign.ok()) {  // the Schur method decides, and names the reason if it fails too
-    CareReport report = care_.solve_schur(p.A, S, p.Q, options_, candidate_);
+  if (!sign.ok()) {  // the CARE driver decides (Schur or pencil, FERR), and names the reason if it fails too
+    CareDriverOptions driver_options;
+    driver_options.root = options_.root;
+    driver_options.kernel.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;
+    const CareSolution solution = driver_.solve(p.A, p.B, p.Q, p.R, driver_options);
+    CareReport report = solution.report;
+    if (solution.ok()) candidate_ = solution.X;
     report.iterations = sign.iterations;
     report.fell_back = true;
     return report;

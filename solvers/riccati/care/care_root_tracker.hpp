@@ -4,8 +4,9 @@
 //
 // CareMethod::SignFunction (default): both roots from one sign function of
 // the Hamiltonian (sign_function_care.hpp); root_gap_inverse() is then available too. When
-// the sign iteration fails or is inaccurate, the Schur method decides
-// (report.fell_back) and only the requested root is known.
+// the sign iteration fails or is inaccurate, the CARE driver decides
+// (care_driver.hpp: Schur or extended pencil, accepted by its forward error
+// bound; report.fell_back) and only the requested root is known.
 // CareMethod::Schur: ordered Schur method for every new problem.
 // CareMethod::Newton with WarmStart::On: Newton–Kleinman from the previous
 // root, which falls back to the Schur method when it does not converge to the
@@ -17,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/care/sign_function_care.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
@@ -50,6 +52,7 @@ class CareRootTracker {
   CareMethod method_;
   WarmStart warm_start_;
   CareSolver care_;
+  CareDriver driver_;  ///< the sign method's fallback
   SignFunctionCare<N> sign_;
   bool have_root_ = false;
   bool have_root_gap_inverse_ = false;

@@ -163,7 +163,9 @@ bool validate_problem(const RiccatiProblem<N, M>& p, double horizon_s, RiccatiRe
     if (certainly_psd(X)) return true;
     const double lmin = min_symmetric_eigenvalue(X);
     if (lmin < -kPsdTolerance * std::max(1.0, X.norm()))
-      return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + format_number(lmin));
+      return fail(s, std::string(name) + " is not positive semidefinite: min eigenvalue " + format_number(lmin) +
+                         " (the finite-horizon solvers need Q, F >= 0 so that the cost of Eq. 13 is bounded below and "
+                         "K(t) of Eq. 15 exists on every horizon; the CARE alone accepts an indefinite Q)");
     return true;
   };
   return check_psd(p.Q, "Q", RiccatiStatus::QNotSymmetricPsd) && check_psd(p.F, "F", RiccatiStatus::FNotSymmetricPsd);

@@ -7,5 +7,5 @@ qsddre_add_test(test_riccati_solvers SOURCES test_finite_horizon_suite.cpp test_
 # SLICOT is a test-only dependency (Fortran static library).
 find_library(QSDDRE_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
-qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp
+qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp test_care_driver.cpp
   LIBS qsddre::solvers ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
