@@ -94,7 +94,7 @@ TEST(CareDriver, FerrWithinTenfoldOfSb02qdAndConditionOfTheExactOne) {
     SCOPED_TRACE(row.id + ": ferr " + std::to_string(row.ferr) + " vs SB02QD " + std::to_string(row.slicot_ferr) +
                  ", cond " + std::to_string(row.condition) + " vs " + std::to_string(row.slicot_condition));
     ++compared;
-    // The bound: the same bound (dlacn2 on |Omega^-1| applied to the
+    // Required agreement: the same bound (dlacn2 on |Omega^-1| applied to the
     // same residual weight) on the same root, 10x either way. Floored at
     // 1e-16 (an estimate of exactly 0 for an exact root).
     // SB02QD caps its bound at 1 (no correct digit); ours is not capped.
