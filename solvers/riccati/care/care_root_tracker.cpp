@@ -1,6 +1,8 @@
 // Steady-state root with warm start and reuse (see care_root_tracker.hpp).
 #include "solvers/riccati/care/care_root_tracker.hpp"
 
+#include <stdexcept>
+
 namespace qsddre::riccati {
 
 template <int N, int M>
@@ -23,9 +25,16 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
     CareDriverOptions driver_options;
     driver_options.root = options_.root;
     driver_options.kernel.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;
-    const CareSolution solution = driver_.solve(p.A, p.B, p.Q, p.R, driver_options);
-    CareReport report = solution.report;
-    if (solution.ok()) candidate_ = solution.X;
+    CareReport report;
+    try {
+      const CareSolution solution = driver_.solve(p.A, p.B, p.Q, p.R, driver_options);
+      report = solution.report;
+      if (solution.ok()) candidate_ = solution.X;
+    } catch (const std::invalid_argument&) {
+      // The problem passed validate_problem's symmetry test, which the driver
+      // repeats; should rounding ever make them disagree, the Schur method decides.
+      report = care_.solve_schur(p.A, S, p.Q, options_, candidate_);
+    }
     report.iterations = sign.iterations;
     report.fell_back = true;
     return report;
