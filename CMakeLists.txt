@@ -16,6 +16,7 @@ option(QSDDRE_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(QSDDRE_BUILD_EXPERIMENTS "Build the experiment binaries" ON)
 option(QSDDRE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(QSDDRE_SANITIZE "Built with ASan/UBSan (set by the sanitize preset): tests that replace the allocator are skipped" OFF)
+option(QSDDRE_BUILD_PYTHON "Build the qsddre Python package (pybind11; on in the release and debug presets)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -26,6 +27,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(LAPACK REQUIRED)
+
+if(QSDDRE_BUILD_PYTHON AND QSDDRE_SANITIZE)
+  # An ASan-instrumented extension cannot be loaded by an uninstrumented
+  # python3 (the ASan runtime must come first, which only LD_PRELOAD gives);
+  # the binding layer's converters are unit-tested and fuzzed under the
+  # sanitizers instead (tests/python, tests/fuzz).
+  message(STATUS "qsddre: QSDDRE_BUILD_PYTHON is ignored with QSDDRE_SANITIZE (ASan cannot load into python3)")
+  set(QSDDRE_BUILD_PYTHON OFF)
+endif()
+if(QSDDRE_BUILD_PYTHON)
+  # Debian's interpreter (where python3-numpy, python3-pytest live), not
+  # whichever python3 is first on PATH (a pyenv shim, a virtualenv), unless
+  # the caller names one with -DPython3_EXECUTABLE=...
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings and their tests")
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+endif()
 
 # Warning flags for project targets only (never for third-party headers,
 # which are included as SYSTEM through their imported targets).
@@ -39,6 +58,7 @@ include(CMakePackageConfigHelpers)
 add_subdirectory(solvers)
 add_subdirectory(models)
 add_subdirectory(experiments)
+add_subdirectory(python)
 
 if(QSDDRE_BUILD_TESTS)
   enable_testing()

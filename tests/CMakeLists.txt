@@ -17,6 +17,7 @@ add_subdirectory(experiments)
 add_subdirectory(study)
 add_subdirectory(fuzz)
 add_subdirectory(reproduce)
+add_subdirectory(python)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.
@@ -28,6 +29,8 @@ add_test(NAME consumer_package
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
     -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
+    "-DPYTHON_EXECUTABLE=$<$<BOOL:${QSDDRE_BUILD_PYTHON}>:${Python3_EXECUTABLE}>"
+    -DPYTHON_INSTALL_DIR=${QSDDRE_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
 

@@ -10,19 +10,10 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
-#include "experiments/study/quadrotor_problems.hpp"
 
 namespace qe = qsddre::experiments;
 
 namespace {
-
-std::vector<qe::StudyProblem> problem_set(bool quick) {
-  std::vector<qe::StudyProblem> problems{qe::scalar_problem(), qe::stiff_problem(), qe::davison_maki_hard_problem()};
-  for (auto& p : qe::flown_quadrotor_problems(quick)) problems.push_back(std::move(p));
-  for (int n : quick ? std::vector<int>{6, 12} : std::vector<int>{6, 12, 24, 48})
-    problems.push_back(qe::random_problem(n, 20221101));
-  return problems;
-}
 
 // errors_<problem>.csv: horizon_s, then one relative-error column per solver.
 std::string error_curves_csv(const std::vector<qe::AccuracyRow>& rows, const std::string& problem,
@@ -64,7 +55,7 @@ int main(int argc, char** argv) {
   if (solvers.empty()) solvers = registry.names();
 
   const auto horizons = qe::log_horizon_grid(quick ? 1 : 3);
-  const auto problems = problem_set(quick);
+  const auto problems = qe::accuracy_problem_set(quick);
   std::cerr << "riccati_accuracy: " << solvers.size() << " solvers x " << problems.size() << " problems x "
             << horizons.size() << " horizons (1e-3 .. 1e4 s), out=" << out_dir.string() << (quick ? " quick" : "")
             << "\n";

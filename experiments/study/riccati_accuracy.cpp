@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "experiments/study/breakdown_theory.hpp"
+#include "experiments/study/quadrotor_problems.hpp"
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
 
 namespace qsddre::experiments {
@@ -32,6 +33,14 @@ bool is_positive_definite(const Eigen::MatrixXd& K) {
 }
 
 }  // namespace
+
+std::vector<StudyProblem> accuracy_problem_set(bool quick) {
+  std::vector<StudyProblem> problems{scalar_problem(), stiff_problem(), davison_maki_hard_problem()};
+  for (auto& p : flown_quadrotor_problems(quick)) problems.push_back(std::move(p));
+  for (int n : quick ? std::vector<int>{6, 12} : std::vector<int>{6, 12, 24, 48})
+    problems.push_back(random_problem(n, 20221101));
+  return problems;
+}
 
 riccati::RiccatiSolverOptions study_solver_options() {
   riccati::RiccatiSolverOptions options;

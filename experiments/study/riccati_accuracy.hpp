@@ -72,6 +72,11 @@ inline constexpr const char* kInfiniteHorizonBaseline = "steady-state";
 /// 1e8 steps.
 [[nodiscard]] riccati::RiccatiSolverOptions study_solver_options();
 
+/// The study's problems: the scalar, stiff and Davison–Maki-hard problems, the
+/// flown quadrotor subsystems and random systems of n = 6, 12, 24, 48 (quick:
+/// fewer quadrotor states, n = 6, 12).
+[[nodiscard]] std::vector<StudyProblem> accuracy_problem_set(bool quick);
+
 /// Runs every solver in `solvers` (registered names) on every problem and horizon.
 [[nodiscard]] std::vector<AccuracyRow> run_accuracy_study(
     const std::vector<StudyProblem>& problems, const std::vector<std::string>& solvers,

@@ -22,3 +22,13 @@ execute_process(COMMAND ${CONSUMER_BINARY_DIR}/build/consumer RESULT_VARIABLE rc
 if(rc)
   message(FATAL_ERROR "the consumer program failed (${rc})")
 endif()
+# The installed Python package (when built): importable from the prefix alone
+# and working (a CARE with the analytic root [[sqrt 3, 1], [1, sqrt 3]]).
+if(PYTHON_EXECUTABLE)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR} PYTHONDONTWRITEBYTECODE=1
+    ${PYTHON_EXECUTABLE} -c "import qsddre, numpy as np; assert qsddre.__file__.startswith('${prefix}'), qsddre.__file__; X, _ = qsddre.riccati.care([[0, 1], [0, 0]], [[0], [1]], np.eye(2), [[1]]); assert abs(X[0, 0] - 3 ** 0.5) < 1e-14 and abs(X[0, 1] - 1) < 1e-14, X; print('installed qsddre package:', qsddre.__file__)"
+    RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the installed Python package failed (${rc})")
+  endif()
+endif()

@@ -4,9 +4,10 @@
 #  - the replay tests fuzz_replay_<name> (every preset with tests): the seed
 #    corpora corpus/<name>/ and the fuzzers' findings regressions/<name>/.
 add_library(qsddre_fuzz_entry_points STATIC
-  fuzz_require.cpp fuzz_matrix_file.cpp fuzz_scenario.cpp fuzz_campaign.cpp fuzz_riccati.cpp)
+  fuzz_require.cpp fuzz_matrix_file.cpp fuzz_scenario.cpp fuzz_campaign.cpp fuzz_riccati.cpp
+  fuzz_array_conversion.cpp)
 target_include_directories(qsddre_fuzz_entry_points PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qsddre_fuzz_entry_points PRIVATE qsddre_warnings)
+target_link_libraries(qsddre_fuzz_entry_points PRIVATE qsddre_warnings PUBLIC qsddre_python_converters)
 if(QSDDRE_BUILD_TESTS)
   target_link_libraries(qsddre_fuzz_entry_points PUBLIC qsddre::solvers qsddre::experiments)
 else()
@@ -19,7 +20,7 @@ else()
   target_link_libraries(qsddre_fuzz_entry_points PUBLIC qsddre::solvers qsddre::models nlohmann_json::nlohmann_json)
 endif()
 
-set(QSDDRE_FUZZ_TARGETS matrix_file scenario campaign riccati)
+set(QSDDRE_FUZZ_TARGETS matrix_file scenario campaign riccati array_conversion)
 
 if(QSDDRE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -32,6 +32,13 @@ int fuzz_campaign(const std::uint8_t* data, std::size_t size);
 /// status carries a finite n x n K.
 int fuzz_riccati(const std::uint8_t* data, std::size_t size);
 
+/// Bytes -> an array description (element kind, item size, dimensions, shape,
+/// signed strides, alignment) over the remaining bytes, converted as the
+/// Python bindings convert numpy arguments (python/converters): a matrix or
+/// vector of the described shape with the bytes' values, or
+/// ArrayConversionError naming the argument.
+int fuzz_array_conversion(const std::uint8_t* data, std::size_t size);
+
 /// Aborts with a message on stderr when `condition` is false (works with
 /// NDEBUG, unlike assert).
 void fuzz_require(bool condition, const char* what);

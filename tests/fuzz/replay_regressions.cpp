@@ -1,6 +1,6 @@
 // Replays fuzz inputs through the fuzz entry points (fuzz_entry_points.hpp):
 //   replay_fuzz_inputs TARGET DIR_OR_FILE...
-// TARGET is matrix_file, scenario, campaign or riccati. Every regular file under each
+// TARGET is matrix_file, scenario, campaign, riccati or array_conversion. Every regular file under each
 // directory (sorted, recursively) is fed to the entry point once; a violated
 // property aborts (the ctest fails, and the file name printed last is the
 // culprit). Built by every compiler, so the release and sanitize presets
@@ -25,6 +25,7 @@ EntryPoint entry_point(std::string_view target) {
   if (target == "scenario") return qsddre::fuzz::fuzz_scenario;
   if (target == "campaign") return qsddre::fuzz::fuzz_campaign;
   if (target == "riccati") return qsddre::fuzz::fuzz_riccati;
+  if (target == "array_conversion") return qsddre::fuzz::fuzz_array_conversion;
   return nullptr;
 }
 
@@ -42,7 +43,8 @@ std::vector<std::filesystem::path> inputs(const std::filesystem::path& root) {
 int main(int argc, char** argv) {
   const EntryPoint run = argc >= 3 ? entry_point(argv[1]) : nullptr;
   if (run == nullptr) {
-    std::fprintf(stderr, "usage: replay_fuzz_inputs matrix_file|scenario|campaign|riccati DIR_OR_FILE...\n");
+    std::fprintf(stderr,
+                 "usage: replay_fuzz_inputs matrix_file|scenario|campaign|riccati|array_conversion DIR_OR_FILE...\n");
     return 2;
   }
   long count = 0;

@@ -1,0 +1,65 @@
+"""Finite-horizon Riccati solvers and the CARE, numpy in, numpy out.
+
+    K, report = qsddre.riccati.solve(A, B, Q, R, F, horizon_s=2.0, solver="lyapunov-negative")
+    X, report = qsddre.riccati.care(A, B, Q, R, method="schur")
+
+solve() gives K(tf - horizon) of -dK/dt = Q + K A + A^T K - K B R^-1 B^T K,
+K(tf) = F (paper Eq. 15); care() a root of A^T X + X A - X B R^-1 B^T X + Q = 0
+(Eq. 16). Arrays of any layout (C or Fortran order, slices) and dtype float64,
+float32 or integer are accepted; the problem is checked by the library (the
+same messages as riccati_solve). The GIL is released while C++ solves.
+"""
+
+from . import _qsddre
+from ._errors import RiccatiError, RiccatiInputError, SolverFailure, raise_for_report
+
+_core = _qsddre.riccati
+
+Solver = _core.Solver
+"""Base class of a solver written in Python: override solve(A, B, Q, R, F, horizon_s) -> K."""
+
+DEFAULT_SOLVER = "lyapunov-negative"  # the controllers' default (models/control/controller_options.hpp)
+
+
+def solve(A, B, Q, R, F=None, horizon_s=None, solver=DEFAULT_SOLVER, options=None, check=True):
+    """K and the report (status, message, diagnostics, counters) of one solve.
+
+    F defaults to zeros; horizon_s is required except for "steady-state".
+    options: RiccatiSolverOptions fields by name (care_method, warm_start,
+    max_error_estimate, max_step_s, ...). A failure status raises RiccatiError
+    (RiccatiInputError, also a ValueError, for rejected input) carrying the
+    report; with check=False it is returned with K = None instead.
+    """
+    out = _core.solve(A, B, Q, R, F, horizon_s, solver, dict(options or {}))
+    if check:
+        raise_for_report(out["report"])
+    return out["K"], out["report"]
+
+
+def care(A, B, Q, R, method="schur", root="stabilizing", X0=None, check=True):
+    """A root of the CARE (Eq. 16) and its report.
+
+    method: "schur" (ordered Schur form, Laub), "sign-function" (matrix sign
+    function of the Hamiltonian) or "newton" (Newton-Kleinman from X0, which
+    falls back to Schur); root: "stabilizing" or "anti-stabilizing".
+    """
+    out = _core.care(A, B, Q, R, method, root, X0)
+    if check:
+        raise_for_report(out["report"])
+    return out["X"], out["report"]
+
+
+def solvers():
+    """The registered solvers: [{name, description, controller}], controller
+    True when the SDDRE controller can fly it (the 6 x 3 registry)."""
+    return _core.solvers()
+
+
+def register_solver(name, description, factory):
+    """Registers a Python solver for riccati.solve, the accuracy study and the
+    closed loop. factory() returns a Solver instance (a class works)."""
+    _core.register_solver(name, description, factory)
+
+
+__all__ = ["Solver", "SolverFailure", "RiccatiError", "RiccatiInputError", "solve", "care", "solvers",
+           "register_solver", "DEFAULT_SOLVER"]

@@ -1,0 +1,169 @@
+// qsddre._qsddre.riccati: finite-horizon solves, the CARE, the solver list.
+// The checks are the library's (validate_problem, the registries), so a bad
+// input gets the text the command-line tools print; the GIL is released
+// while C++ solves.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Cholesky>
+#include <optional>
+
+#include "python/src/bindings.hpp"
+#include "python/src/numpy_arrays.hpp"
+#include "python/src/python_solver.hpp"
+#include "python/src/riccati_names.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/sign_function_care.hpp"
+
+namespace py = pybind11;
+namespace rc = qsddre::riccati;
+
+namespace qsddre::python {
+namespace {
+
+bool is_input_status(rc::RiccatiStatus s) {
+  using S = rc::RiccatiStatus;
+  return s == S::NonFiniteInput || s == S::DimensionMismatch || s == S::RNotPositiveDefinite ||
+         s == S::QNotSymmetricPsd || s == S::FNotSymmetricPsd || s == S::NegativeHorizon;
+}
+
+py::dict status_entries(rc::RiccatiStatus status, const std::string& message) {
+  py::dict d;
+  d["status"] = std::string(rc::to_string(status));
+  d["ok"] = status == rc::RiccatiStatus::Success;
+  d["input_error"] = is_input_status(status);
+  d["message"] = message;
+  return d;
+}
+
+rc::DynamicProblem problem_from(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R,
+                                const py::handle& F) {
+  rc::DynamicProblem p;
+  p.A = matrix_argument(A, "A");
+  p.B = matrix_argument(B, "B");
+  p.Q = matrix_argument(Q, "Q");
+  p.R = matrix_argument(R, "R");
+  p.F = F.is_none() ? Eigen::MatrixXd::Zero(p.A.rows(), p.A.rows()) : matrix_argument(F, "F");
+  return p;
+}
+
+py::dict solve(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R, const py::handle& F,
+               std::optional<double> horizon_s, const std::string& solver_name, const py::dict& options) {
+  auto& registry = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  const rc::RiccatiSolverOptions solver_options = solver_options_from_dict(options);
+  std::unique_ptr<rc::DynamicRiccatiSolver> solver = registry.create(solver_name, solver_options);
+  if (!horizon_s && solver_name != "steady-state")
+    throw std::invalid_argument("horizon is required for the finite-horizon solver '" + solver_name + "'");
+  const rc::DynamicProblem problem = problem_from(A, B, Q, R, F);
+  rc::RiccatiResult<Eigen::Dynamic> result;
+  {
+    py::gil_scoped_release release;
+    result = solver->solve(problem, horizon_s.value_or(0.0));
+  }
+  py::dict report = status_entries(result.status, result.message);
+  report["solver"] = std::string(solver->name());
+  report["horizon_s"] = horizon_s.value_or(0.0);
+  const rc::RiccatiDiagnostics& d = result.diagnostics;
+  report["relative_residual"] = d.relative_residual;
+  report["care_relative_residual"] = d.care_relative_residual;
+  report["rcond_u11"] = d.rcond_u11;
+  report["closed_loop_spectral_abscissa"] = d.closed_loop_spectral_abscissa;
+  report["exponential_norm"] = d.exponential_norm;
+  report["error_estimate"] = d.error_estimate;
+  report["iterations"] = d.iterations;
+  report["rhs_evaluations"] = d.rhs_evaluations;
+  report["warm_started"] = d.warm_started;
+  report["fell_back"] = d.fell_back;
+  const rc::RiccatiCounters& c = solver->counters();
+  report["counters"] = py::dict(py::arg("calls") = c.calls, py::arg("failures") = c.failures,
+                                py::arg("warm_starts") = c.warm_starts, py::arg("fallbacks") = c.fallbacks);
+  py::dict out;
+  out["K"] = result.ok() ? py::cast(Eigen::MatrixXd(result.K)) : py::none();
+  out["report"] = report;
+  return out;
+}
+
+py::dict care(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R,
+              const std::string& method, const std::string& root, const py::handle& X0) {
+  if (method != "schur" && method != "sign-function" && method != "newton")
+    throw std::invalid_argument("method: unknown CARE method '" + method +
+                                "'; valid choices: newton, schur, sign-function");
+  if (root != "stabilizing" && root != "anti-stabilizing")
+    throw std::invalid_argument("root: unknown root '" + root + "'; valid choices: anti-stabilizing, stabilizing");
+  if (method == "newton" && X0.is_none())
+    throw std::invalid_argument("method 'newton' needs X0, a start whose closed loop A - S X0 has the requested sign");
+  const rc::DynamicProblem problem = problem_from(A, B, Q, R, py::none());
+  rc::RiccatiResult<Eigen::Dynamic> checked;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(problem.A.rows(), problem.A.rows());
+  if (!rc::validate_problem(problem, 0.0, checked)) {
+    py::dict report = status_entries(checked.status, checked.message);
+    report["method"] = method;
+    report["root"] = root;
+    return py::dict(py::arg("X") = py::none(), py::arg("report") = report);
+  }
+  const Eigen::MatrixXd start = X0.is_none() ? Eigen::MatrixXd() : matrix_argument(X0, "X0");
+  if (method == "newton" && (start.rows() != X.rows() || start.cols() != X.cols()))
+    throw ArrayConversionError("X0: is " + std::to_string(start.rows()) + "x" + std::to_string(start.cols()) +
+                               ", must be n x n (n = " + std::to_string(X.rows()) + " from A)");
+  rc::CareOptions options;
+  options.root = root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing;
+  py::dict report;
+  {
+    py::gil_scoped_release release;
+    const Eigen::MatrixXd S = problem.B * problem.R.llt().solve(problem.B.transpose());  // R > 0 checked above
+    if (method == "sign-function") {
+      rc::SignFunctionCare<Eigen::Dynamic> sign;
+      const rc::SignCareReport r = sign.solve(problem.A, S, problem.Q, options);
+      py::gil_scoped_acquire gil;
+      report = status_entries(r.status, r.message);
+      report["iterations"] = r.iterations;
+      report["relative_residual"] = options.root == rc::RootSign::Stabilizing ? r.stabilizing_relative_residual
+                                                                              : r.anti_stabilizing_relative_residual;
+      report["basis_conditioning"] = r.basis_conditioning;
+      report["least_squares_extraction"] = r.least_squares_extraction;
+      if (r.ok()) X = options.root == rc::RootSign::Stabilizing ? sign.stabilizing() : sign.anti_stabilizing();
+    } else {
+      rc::CareSolver solver(problem.A.rows());
+      const rc::CareReport r = method == "schur" ? solver.solve_schur(problem.A, S, problem.Q, options, X)
+                                                 : solver.solve_newton(problem.A, S, problem.Q, start, options, X);
+      py::gil_scoped_acquire gil;
+      report = status_entries(r.status, r.message);
+      report["relative_residual"] = r.relative_residual;
+      report["rcond_u11"] = r.rcond_u11;
+      report["decoupled_groups"] = r.decoupled_groups;
+      report["repeated_groups"] = r.repeated_groups;
+      report["closed_loop_spectral_abscissa"] = r.closed_loop_spectral_abscissa;
+      report["iterations"] = r.iterations;
+      report["refinement_steps"] = r.refinement_steps;
+      report["fell_back"] = r.fell_back;
+      report["warm_started"] = r.warm_started;
+    }
+  }
+  report["method"] = method;
+  report["root"] = root;
+  const bool ok = report["ok"].cast<bool>() && X.allFinite();
+  return py::dict(py::arg("X") = ok ? py::cast(X) : py::none(), py::arg("report") = report);
+}
+
+py::list solvers() {
+  auto& dynamic = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto& subsystem = rc::riccati_solver_registry<6, 3>();
+  py::list out;
+  for (const auto& name : dynamic.names())
+    out.append(py::dict(py::arg("name") = name, py::arg("description") = dynamic.description(name),
+                        py::arg("controller") = subsystem.contains(name)));
+  return out;
+}
+
+}  // namespace
+
+void bind_riccati(py::module_& m) {
+  m.def("solve", &solve, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("F"), py::arg("horizon_s"),
+        py::arg("solver"), py::arg("options"));
+  m.def("care", &care, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("method"), py::arg("root"),
+        py::arg("X0"));
+  m.def("solvers", &solvers);
+  bind_python_solver(m);
+}
+
+}  // namespace qsddre::python
