@@ -8,6 +8,7 @@ inputs and compare outputs bit for bit.
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -16,6 +17,8 @@ import qsddre
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 BIN_DIR = pathlib.Path(os.environ.get("QSDDRE_BIN_DIR", REPO / "build" / "release" / "bin"))
+sys.path.insert(0, str(REPO / "examples" / "python"))
+import compare_scipy  # noqa: E402  (the examples' problems are the tests' problems)
 
 
 def run_binary(name, *args):
@@ -44,23 +47,14 @@ def hover_state():
 @pytest.fixture(scope="session")
 def tilted_state():
     """A tilted, spinning state: the orientation SDC then has every block filled."""
-    x = np.zeros(13)
-    x[3:7] = qsddre.plant.quaternion_from_euler([0.3, -0.2, 0.5])
-    x[7:10] = [0.4, -0.3, 0.2]
-    x[10:13] = [1.5, -0.7, 0.9]
-    return x
+    return compare_scipy.tilted_state()
 
 
 @pytest.fixture(scope="session")
 def orientation_problem(tilted_state):
     """(A, B, Q, R, F) of the orientation subsystem at tilted_state with the
     regulation scenario's weights (the problem the controller solves)."""
-    A, B = qsddre.plant.orientation_sdc(tilted_state)
-    import json
-
-    scenario = json.loads(pathlib.Path(qsddre.builtin_scenario("regulation")).read_text())
-    weights = scenario["sddre"]["orientation"]
-    return A, B, np.diag(weights["Q_diag"]), np.diag(weights["R_diag"]), np.diag(weights["F_diag"])
+    return (*qsddre.plant.orientation_sdc(tilted_state), *compare_scipy.regulation_weights("orientation"))
 
 
 @pytest.fixture()
