@@ -10,7 +10,14 @@ difference is what the Python plug-in path costs: GIL, numpy conversions,
 the Python call, the result checks); and the SciPy closed-form prototype of
 examples/python. Reported: median wall time of each flight over
 --repeats alternating runs and the cost per solve (two solves per control
-step). A benchmark, not a test: pin it and report ratios on a loaded host.
+step). The wrapped solver's inner qsddre.riccati.solve creates a new
+dynamic-size solver per call (cold, validated afresh) while the loop's C++
+solver is a warm fixed-size 6 x 3 object, so the flight difference is an
+upper bound of the plug-in cost; the second table isolates the adapter:
+qsddre.riccati.solve on the orientation problem through the C++ solver and
+through the Python solver wrapping it (the same cold dynamic solve inside),
+timeit best of --repeats. A benchmark, not a test: pin it and report ratios
+on a loaded host.
 """
 
 import argparse
@@ -19,6 +26,7 @@ import pathlib
 import statistics
 import sys
 import time
+import timeit
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples" / "python"))
@@ -56,6 +64,21 @@ def main():
     for solver in solvers:
         t = statistics.median(times[solver])
         print(f"| {solver} | {t:.3f} | {t / solves * 1e6:.2f} | {(t - native) / solves * 1e6:.2f} | {t / native:.2f} |")
+
+    import compare_scipy  # noqa: E402
+    x = compare_scipy.tilted_state()
+    problem = (*qsddre.plant.orientation_sdc(x), *compare_scipy.regulation_weights("orientation"))
+    per_call = {}
+    for solver in ("lyapunov-negative", wrapped):
+        runs = timeit.repeat(lambda: qsddre.riccati.solve(*problem, horizon_s=1.0, solver=solver),
+                             repeat=args.repeats, number=200)
+        per_call[solver] = min(runs) / 200
+    print("\n| qsddre.riccati.solve, orientation problem | us per call (best of repeats) |")
+    print("|---|---|")
+    for solver, t in per_call.items():
+        print(f"| {solver} | {t * 1e6:.2f} |")
+    adapter = per_call[wrapped] - per_call["lyapunov-negative"]
+    print(f"| adapter (difference) | {adapter * 1e6:.2f} |")
 
 
 if __name__ == "__main__":

@@ -42,7 +42,7 @@ def main():
     figure, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
     for axis, column, target in zip(axes, ("x_m", "y_m", "z_m"), scenario["target"]["position_m"]):
         for name, f in flights.items():
-            axis.plot(f["columns"]["t_s"], f["columns"][column], label=name)
+            axis.plot(f["columns"]["t_s"], f["columns"][column], label=name, linestyle="--" if name == "sdre" else "-")
         axis.axhline(target, color="grey", linewidth=0.8, linestyle="--")
         axis.set_ylabel(column.replace("_m", " (m)"))
         axis.grid(True, linewidth=0.3)
