@@ -78,15 +78,16 @@ double spectral_abscissa(const Eigen::MatrixXd& M) {
   return eig.eigenvalues().real().maxCoeff();
 }
 
-StabilisingRoot stabilising_root(const DynamicProblem& p, const MpProblem& mp) {
+// A, Q in double (the Schur start) and A, S, Q in multiprecision.
+StabilisingRoot stabilising_root(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const MpProblem& mp) {
   StabilisingRoot root;
-  const Eigen::Index n = p.A.rows();
+  const Eigen::Index n = A.rows();
   const Eigen::MatrixXd S = to_double(mp.S);
   Eigen::MatrixXd X0 = Eigen::MatrixXd::Zero(n, n);
   CareSolver care(n);
-  const CareReport report = care.solve_schur(p.A, S, p.Q, CareOptions{}, X0);
+  const CareReport report = care.solve_schur(A, S, Q, CareOptions{}, X0);
   if (!(report.ok() || report.status == RiccatiStatus::InaccurateResult) || !X0.allFinite() ||
-      !(spectral_abscissa(p.A - S * X0) < 0.0)) {
+      !(spectral_abscissa(A - S * X0) < 0.0)) {
     root.message = "no stabilising start for Newton-Kleinman (double CARE: " + std::string(to_string(report.status)) +
                    (report.message.empty() ? "" : ", " + report.message) + ")";
     return root;
@@ -136,7 +137,7 @@ std::vector<OracleSolution> solve_at_precision(const DynamicProblem& problem, co
   const ScopedPrecision precision(bits);
   const MpProblem mp = to_mp_problem(problem);
   std::optional<StabilisingRoot> root;
-  if (options.cross_check) root = stabilising_root(problem, mp);
+  if (options.cross_check) root = stabilising_root(problem.A, problem.Q, mp);
   const double agreement = std::pow(10.0, -options.agreement_digits);
   std::vector<OracleSolution> out;
   out.reserve(horizons_s.size());
@@ -186,6 +187,24 @@ std::vector<OracleSolution> oracle_riccati_solutions(const DynamicProblem& probl
   std::vector<OracleSolution> again =
       solve_at_precision(problem, retry_horizons_s, options, 2 * options.precision_bits);
   for (std::size_t j = 0; j < retry_index.size(); ++j) out[retry_index[j]] = std::move(again[j]);
+  return out;
+}
+
+OracleCareRoot oracle_stabilising_care_root(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                                            const Eigen::MatrixXd& Q, int precision_bits) {
+  const ScopedPrecision precision(precision_bits);
+  const MpProblem mp{to_mp(A), symmetric_part(to_mp(S)), to_mp(Q), MpMatrix()};
+  StabilisingRoot root = stabilising_root(A, Q, mp);
+  OracleCareRoot out;
+  out.message = root.message;
+  out.ok = root.message.empty();
+  if (out.ok) {
+    out.X_mp = root.K_plus;
+    out.X = to_double(root.K_plus);
+    const MpMatrix residual =
+        mp.A.transpose() * root.K_plus + root.K_plus * mp.A - root.K_plus * mp.S * root.K_plus + mp.Q;
+    out.relative_residual = mpreal(residual.norm() / mpfr::max(root.K_plus.norm(), mpreal(1e-300))).toDouble();
+  }
   return out;
 }
 

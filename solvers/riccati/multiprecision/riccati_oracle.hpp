@@ -62,6 +62,20 @@ struct OracleSolution {
                                                                    const std::vector<double>& horizons_s,
                                                                    const OracleOptions& options = {});
 
+struct OracleCareRoot {
+  Eigen::MatrixXd X;  ///< the stabilising root rounded to double
+  MpMatrix X_mp;      ///< at the working precision
+  bool ok = false;
+  double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< ||A^T X + X A - X S X + Q||_F / ||X||_F
+  std::string message;                                                  ///< why not ok
+};
+
+/// The stabilising root of the CARE A^T X + X A - X S X + Q = 0 (Eq. 16) by
+/// Newton–Kleinman at precision_bits, started at the double-precision Schur
+/// root (CareSolver::solve_schur); not ok when that start does not stabilise.
+[[nodiscard]] OracleCareRoot oracle_stabilising_care_root(const Eigen::MatrixXd& A, const Eigen::MatrixXd& S,
+                                                          const Eigen::MatrixXd& Q, int precision_bits = 256);
+
 /// One horizon.
 [[nodiscard]] OracleSolution oracle_riccati_solution(const DynamicProblem& problem, double horizon_s,
                                                      const OracleOptions& options = {});

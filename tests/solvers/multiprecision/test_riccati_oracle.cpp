@@ -149,3 +149,20 @@ TEST(RiccatiOracle, SaysWhenItCannotCrossCheck) {
 
 }  // namespace
 }  // namespace qsddre::riccati::multiprecision
+
+namespace qsddre::riccati::multiprecision {
+namespace {
+
+TEST(RiccatiOracle, CareRootOfTheScalarCare) {
+  // a = 1, s = 1, q = 1: x = a + sqrt(a^2 + q s) = 1 + sqrt(2).
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const OracleCareRoot root = oracle_stabilising_care_root(one, one, one);
+  ASSERT_TRUE(root.ok) << root.message;
+  const ScopedPrecision precision(256);
+  const double error = mpreal(mpfr::abs(root.X_mp(0, 0) - (1 + mpfr::sqrt(mpreal(2))))).toDouble();
+  EXPECT_LE(error, 1e-60);  // Newton-Kleinman converges to the working precision (~1e-77)
+  EXPECT_LE(root.relative_residual, 1e-60);
+}
+
+}  // namespace
+}  // namespace qsddre::riccati::multiprecision
