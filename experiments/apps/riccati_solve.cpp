@@ -47,13 +47,6 @@ constexpr int kSuccess = 0;
 constexpr int kNumericalFailure = 1;
 constexpr int kUnusableInput = ex::kExitBadInput;
 
-// Statuses that describe the input rather than the numerics.
-bool is_input_status(rc::RiccatiStatus s) {
-  using S = rc::RiccatiStatus;
-  return s == S::NonFiniteInput || s == S::DimensionMismatch || s == S::RNotPositiveDefinite ||
-         s == S::QNotSymmetricPsd || s == S::FNotSymmetricPsd || s == S::NegativeHorizon;
-}
-
 void print_diagnostics(const rc::RiccatiDiagnostics& d) {
   auto line = [](const char* name, double value) {
     if (value == value) std::fprintf(stderr, "%s: %.6g\n", name, value);  // skip NaN = not applicable
@@ -218,7 +211,7 @@ int main(int argc, char** argv) {
                  std::string(rc::to_string(result.status)).c_str());
     if (!result.message.empty()) std::fprintf(stderr, "message: %s\n", result.message.c_str());
     print_diagnostics(result.diagnostics);
-    if (!result.ok()) return is_input_status(result.status) ? kUnusableInput : kNumericalFailure;
+    if (!result.ok()) return rc::is_input_status(result.status) ? kUnusableInput : kNumericalFailure;
     K = result.K;
   }
 

@@ -21,17 +21,11 @@ namespace rc = qsddre::riccati;
 namespace qsddre::python {
 namespace {
 
-bool is_input_status(rc::RiccatiStatus s) {
-  using S = rc::RiccatiStatus;
-  return s == S::NonFiniteInput || s == S::DimensionMismatch || s == S::RNotPositiveDefinite ||
-         s == S::QNotSymmetricPsd || s == S::FNotSymmetricPsd || s == S::NegativeHorizon;
-}
-
 py::dict status_entries(rc::RiccatiStatus status, const std::string& message) {
   py::dict d;
   d["status"] = std::string(rc::to_string(status));
   d["ok"] = status == rc::RiccatiStatus::Success;
-  d["input_error"] = is_input_status(status);
+  d["input_error"] = rc::is_input_status(status);
   d["message"] = message;
   return d;
 }

@@ -6,23 +6,12 @@
 #include "models/control/controller_registry.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/state_layout.hpp"
+#include "tests/common/paper_controller_options.hpp"
 
 namespace qc = qsddre::control;
 namespace qq = qsddre::quadrotor;
 
 namespace {
-
-qc::ControllerOptions paper_options() {
-  qc::ControllerOptions o;  // Section 7.1 weights
-  qc::Vector6d qt, qo;
-  qt << 0.1, 0.1, 0.1, 0.2, 0.2, 0.2;
-  qo << 2, 2, 2, 0, 0, 0;
-  o.translation.state_weight = qt.asDiagonal();
-  o.translation.terminal_weight = 100 * o.translation.state_weight;
-  o.orientation.state_weight = qo.asDiagonal();
-  o.orientation.terminal_weight = 10 * o.orientation.state_weight;
-  return o;
-}
 
 Eigen::VectorXd state_at(const qc::Controller& c, const Eigen::Vector3d& p, const Eigen::Vector3d& euler) {
   if (c.plant_kind() == qc::PlantKind::Euler) {
@@ -42,7 +31,7 @@ Eigen::VectorXd state_at(const qc::Controller& c, const Eigen::Vector3d& p, cons
 class EveryController : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
-  const qc::ControllerOptions options = paper_options();
+  const qc::ControllerOptions options = qsddre::testing::paper_controller_options();
   auto controller = qc::controller_registry().create(GetParam(), options);
   qc::Reference target;
   target.position_m = {-2, 3, 1.5};
@@ -57,7 +46,7 @@ TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
 }
 
 TEST_P(EveryController, DiagnosticsAreFinite) {
-  auto controller = qc::controller_registry().create(GetParam(), paper_options());
+  auto controller = qc::controller_registry().create(GetParam(), qsddre::testing::paper_controller_options());
   qc::Reference target;
   target.position_m = {-2, 3, 1.5};
   Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
@@ -81,12 +70,13 @@ INSTANTIATE_TEST_SUITE_P(Registered, EveryController, ::testing::Values("pd", "s
 TEST(ControllerRegistry, ListsTheBuiltinsSortedAndRoundTrips) {
   const auto names = qc::controller_registry().names();
   EXPECT_EQ(names, (std::vector<std::string>{"pd", "sddre", "sdre", "smc"}));
-  for (const auto& n : names) EXPECT_EQ(qc::controller_registry().create(n, paper_options())->name(), n);
+  for (const auto& n : names)
+    EXPECT_EQ(qc::controller_registry().create(n, qsddre::testing::paper_controller_options())->name(), n);
 }
 
 TEST(SddreController, QAndMinusQGiveTheSameCommand) {
   for (const char* name : {"sddre", "sdre"}) {
-    auto controller = qc::controller_registry().create(name, paper_options());
+    auto controller = qc::controller_registry().create(name, qsddre::testing::paper_controller_options());
     qc::Reference target;
     target.position_m = {-2, 3, 1.5};
     Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
@@ -107,7 +97,7 @@ TEST(SddreController, QAndMinusQGiveTheSameCommand) {
 }
 
 TEST(SddreController, UnknownSolverNameThrowsListingTheChoices) {
-  qc::ControllerOptions o = paper_options();
+  qc::ControllerOptions o = qsddre::testing::paper_controller_options();
   o.translation_solver = "no-such-solver";
   EXPECT_THROW((void)qc::controller_registry().create("sddre", o), qsddre::UnknownNameError);
 }

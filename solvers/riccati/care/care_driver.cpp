@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "solvers/common/format.hpp"
+#include "solvers/riccati/dense/symmetry.hpp"
 
 namespace qsddre::riccati {
 
@@ -32,11 +33,10 @@ std::optional<CareAlgorithm> care_algorithm_from_string(std::string_view name) {
 
 namespace {
 
-// Symmetry of input weights: exact up to rounding of a hand-typed or
-// computed symmetric matrix (1e3 eps relative, as the finite-horizon solvers).
+// Symmetry of input weights: the finite-horizon solvers' input test (dense/symmetry.hpp).
 void check_symmetric(const Eigen::Ref<const Eigen::MatrixXd>& M, const char* name) {
-  const double asymmetry = (M - M.transpose()).norm() / std::max(1.0, M.norm());
-  if (asymmetry > 1e3 * std::numeric_limits<double>::epsilon())
+  const double asymmetry = relative_asymmetry(M);
+  if (asymmetry > kInputSymmetryTolerance)
     throw std::invalid_argument(std::string(name) + " is not symmetric: ||" + name + " - " + name + "^T||_F / ||" +
                                 name + "||_F = " + format_number(asymmetry));
 }
@@ -183,6 +183,12 @@ CareSolution CareDriver::solve(const Eigen::Ref<const Matrix>& A, const Eigen::R
                                const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                                const CareDriverOptions& options) {
   check_data(A, B, Q, R);
+  return solve_validated(A, B, Q, R, options);
+}
+
+CareSolution CareDriver::solve_validated(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                                         const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                                         const CareDriverOptions& options) {
   const Eigen::PartialPivLU<Matrix> r_lu(R);
   const double rcond_r = r_lu.rcond();
   have_S_ = rcond_r > 0.0 && std::isfinite(rcond_r);

@@ -99,6 +99,11 @@ class CareDriver {
   CareSolution solve(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
                      const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                      const CareDriverOptions& options);
+  /// solve() for data already checked by the caller (shapes, finite entries,
+  /// Q and R symmetric: the finite-horizon solvers' validate_problem does it).
+  CareSolution solve_validated(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& B,
+                               const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
+                               const CareDriverOptions& options);
 
  private:
   /// One method, then condition, FERR and acceptance.

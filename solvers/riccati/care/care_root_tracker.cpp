@@ -1,8 +1,6 @@
 // Steady-state root with warm start and reuse (see care_root_tracker.hpp).
 #include "solvers/riccati/care/care_root_tracker.hpp"
 
-#include <stdexcept>
-
 namespace qsddre::riccati {
 
 template <int N, int M>
@@ -25,16 +23,10 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
     CareDriverOptions driver_options;
     driver_options.root = options_.root;
     driver_options.kernel.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;
-    CareReport report;
-    try {
-      const CareSolution solution = driver_.solve(p.A, p.B, p.Q, p.R, driver_options);
-      report = solution.report;
-      if (solution.ok()) candidate_ = solution.X;
-    } catch (const std::invalid_argument&) {
-      // The problem passed validate_problem's symmetry test, which the driver
-      // repeats; should rounding ever make them disagree, the Schur method decides.
-      report = care_.solve_schur(p.A, S, p.Q, options_, candidate_);
-    }
+    // validate_problem has checked the data the driver would check again.
+    const CareSolution solution = driver_.solve_validated(p.A, p.B, p.Q, p.R, driver_options);
+    CareReport report = solution.report;
+    if (solution.ok()) candidate_ = solution.X;
     report.iterations = sign.iterations;
     report.fell_back = true;
     return report;
@@ -80,6 +72,16 @@ CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   last_R_ = p.R;
   have_root_ = true;
   return report;
+}
+
+void record_care_report(const CareReport& care, RiccatiDiagnostics& diagnostics) {
+  diagnostics.relative_residual = care.relative_residual;
+  diagnostics.care_relative_residual = care.relative_residual;
+  diagnostics.rcond_u11 = care.rcond_u11;
+  diagnostics.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
+  diagnostics.iterations = care.iterations;
+  diagnostics.warm_started = care.warm_started;
+  diagnostics.fell_back = care.fell_back;
 }
 
 template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;

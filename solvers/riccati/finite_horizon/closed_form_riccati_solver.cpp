@@ -77,13 +77,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   const CareReport care = tracker_.solve(p, S_);
   RiccatiDiagnostics& d = care_diagnostics_;
   d = RiccatiDiagnostics{};
-  d.care_relative_residual = care.relative_residual;
-  d.relative_residual = care.relative_residual;
-  d.rcond_u11 = care.rcond_u11;
-  d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
-  d.iterations = care.iterations;
-  d.warm_started = care.warm_started;
-  d.fell_back = care.fell_back;
+  record_care_report(care, d);
   if (!care.ok()) {
     result.diagnostics = d;
     result.status = care.status;

@@ -7,8 +7,15 @@
 #include <sstream>
 
 #include "solvers/common/format.hpp"
+#include "solvers/riccati/dense/symmetry.hpp"
 
 namespace qsddre::riccati {
+
+bool is_input_status(RiccatiStatus status) {
+  using S = RiccatiStatus;
+  return status == S::NonFiniteInput || status == S::DimensionMismatch || status == S::RNotPositiveDefinite ||
+         status == S::QNotSymmetricPsd || status == S::FNotSymmetricPsd || status == S::NegativeHorizon;
+}
 
 std::string_view to_string(RiccatiStatus status) {
   switch (status) {
@@ -54,15 +61,6 @@ std::string_view to_string(RiccatiStatus status) {
 
 namespace {
 
-// Symmetry is judged relative to the matrix's own size: ||X - X^T||_F <=
-// tol * max(1, ||X||_F), with tol = 1e3 eps for inputs (a user's hand-typed
-// matrix is exactly symmetric or it is a mistake) and 1e-8 for results
-// (solvers symmetrise; an asymmetry this large means the method lost it).
-template <class Mat>
-double relative_asymmetry(const Mat& X) {
-  return (X - X.transpose()).norm() / std::max(1.0, X.norm());
-}
-
 // Fast sufficient test for positive semidefiniteness: a pivoted LDL^T
 // factorisation of the symmetric part with no negative pivot (exact for the
 // factorised matrix up to rounding). Callers fall back to the eigenvalue test
@@ -91,7 +89,8 @@ bool all_finite(const Mat& X) {
   return X.allFinite();
 }
 
-constexpr double kInputSymmetryTolerance = 1e3 * std::numeric_limits<double>::epsilon();
+// Results: 1e-8 relative asymmetry (dense/symmetry.hpp; solvers symmetrise,
+// an asymmetry this large means the method lost it).
 constexpr double kResultSymmetryTolerance = 1e-8;
 // PSD check: min eigenvalue >= -tol * max(1, ||X||); 1e-10 leaves room for
 // rounding in symmetrised products at the sizes used (n <= 48).

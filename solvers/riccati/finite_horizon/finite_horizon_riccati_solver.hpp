@@ -57,6 +57,10 @@ enum class RiccatiStatus {
 
 [[nodiscard]] std::string_view to_string(RiccatiStatus status);
 
+/// Statuses that describe the input (shapes, NaN/Inf, R, Q, F, the horizon)
+/// rather than the numerics: callers report them as bad input.
+[[nodiscard]] bool is_input_status(RiccatiStatus status);
+
 /// What a solver computed about its own answer (NaN = not applicable).
 struct RiccatiDiagnostics {
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< DRE (or CARE) residual, relative

@@ -22,13 +22,7 @@ void SteadyStateRiccatiSolver<N, M>::do_solve(const Problem& p, double /*horizon
   S_.noalias() = b_rinv_ * p.B.transpose();
   const CareReport care = tracker_.solve(p, S_);
   RiccatiDiagnostics& d = result.diagnostics;
-  d.relative_residual = care.relative_residual;
-  d.care_relative_residual = care.relative_residual;
-  d.rcond_u11 = care.rcond_u11;
-  d.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
-  d.iterations = care.iterations;
-  d.warm_started = care.warm_started;
-  d.fell_back = care.fell_back;
+  record_care_report(care, d);
   if (!care.ok()) {
     result.status = care.status;
     result.message = care.message;

@@ -150,12 +150,15 @@ TEST(CareDriver, CarexTableMeetsTheBounds) {
 }
 
 TEST(CareDriver, IndefiniteQExamplesAreSolvedAndTheImaginaryAxisCaseFails) {
+  int found = 0;
   for (const auto& row : carex_rows()) {
     if (row.id == "2.5") {  // eps = 0: Hamiltonian eigenvalues +-i on the imaginary axis
+      ++found;
       EXPECT_EQ(row.status, "hamiltonian-imaginary-axis") << row.message;
       continue;
     }
     if (row.id != "1.3" && row.id != "1.4" && row.id != "2.5:eps=1" && row.id != "2.5:eps=1e-06") continue;
+    ++found;
     SCOPED_TRACE(row.id + ": " + row.message);
     EXPECT_TRUE(row.ok);
     EXPECT_NE(row.reference, "none");
@@ -163,6 +166,7 @@ TEST(CareDriver, IndefiniteQExamplesAreSolvedAndTheImaginaryAxisCaseFails) {
     EXPECT_LE(row.our_error, std::max(100.0 * row.ferr, 1e-15));
     EXPECT_LE(row.our_error, 1e-8);
   }
+  EXPECT_EQ(found, 5) << "1.3, 1.4, 2.5 with eps = 1, 1e-6 and 0 must all be in the collection";
 }
 
 TEST(CareDriver, AutoChoosesThePencilForNearlySingularR) {
