@@ -60,6 +60,9 @@ add_subdirectory(models)
 add_subdirectory(experiments)
 add_subdirectory(python)
 
+if(QSDDRE_BUILD_TESTS OR QSDDRE_BUILD_BENCH)
+  add_subdirectory(tests/support)  # fixtures and test doubles for tests/ and bench/
+endif()
 if(QSDDRE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)  # includes tests/fuzz (replay of the fuzz regressions)

@@ -10,9 +10,9 @@
 #include <ctime>
 #include <filesystem>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/campaign_executor.hpp"
-#include "experiments/campaign/campaign_journal.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/campaign_executor.hpp"
+#include "experiments/monte_carlo/campaign_journal.hpp"
 
 namespace qe = qsddre::experiments;
 

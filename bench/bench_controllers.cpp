@@ -42,11 +42,11 @@ void sddre_step(benchmark::State& state, const std::string& solver, bool warm) {
     benchmark::DoNotOptimize(controller->compute(t_s, states[i], s.target, diagnostics));
     i = (i + 1) % states.size();
   }
-  const auto& c = static_cast<qc::SddreController&>(*controller).counters();
+  const qc::SddreCounters c = static_cast<qc::SddreController&>(*controller).counters();
   state.counters["warm_starts_per_step"] =
-      benchmark::Counter(static_cast<double>(c.translation_warm_starts + c.orientation_warm_starts) / 2.0 /
+      benchmark::Counter(static_cast<double>(c.translation.warm_starts + c.orientation.warm_starts) / 2.0 /
                          static_cast<double>(std::max(1L, c.steps)));
-  state.counters["failures"] = static_cast<double>(c.translation_failures + c.orientation_failures);
+  state.counters["failures"] = static_cast<double>(c.translation.failures() + c.orientation.failures());
 }
 
 void cobra_10s(benchmark::State& state) {

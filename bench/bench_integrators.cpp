@@ -8,7 +8,7 @@
 
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/exponential/matrix_exponential.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 

@@ -26,9 +26,9 @@
 #include "solvers/riccati/care/extended_pencil_care.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
-#include "tests/common/quadrotor_problems.hpp"
 #include "tests/common/slicot.hpp"
 #include "tests/common/slicot_care.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 
@@ -50,17 +50,23 @@ void record(benchmark::State& state, const Solver& solver, const Result& last, d
   if (!last.ok()) state.SetLabel(std::string(rc::to_string(last.status)));
 }
 
-void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau) {
-  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
-  rc::SubsystemRiccatiSolver::Result last;
+// One cold solve per iteration (solver state reset before each), any size.
+template <class Solver, class Problem>
+void cold_repeated(benchmark::State& state, Solver& solver, const Problem& problem, double tau) {
+  typename Solver::Result last;
   double iterations = 0;
   for (auto _ : state) {
-    solver->reset();
-    last = solver->solve(problem, tau);
+    solver.reset();
+    last = solver.solve(problem, tau);
     iterations += last.diagnostics.iterations;
     benchmark::DoNotOptimize(last.K.data());
   }
-  record(state, *solver, last, iterations);
+  record(state, solver, last, iterations);
+}
+
+void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau) {
+  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  cold_repeated(state, *solver, problem, tau);
 }
 
 // One solve per iteration on the next of `samples` (cycling), warm start on;
@@ -103,16 +109,7 @@ void solver_same_problem(benchmark::State& state, std::string name, rc::Subsyste
 
 void solver_cold_dynamic(benchmark::State& state, std::string name, int n, double tau) {
   auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
-  const auto problem = qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n));
-  rc::DynamicRiccatiSolver::Result last;
-  double iterations = 0;
-  for (auto _ : state) {
-    solver->reset();
-    last = solver->solve(problem, tau);
-    iterations += last.diagnostics.iterations;
-    benchmark::DoNotOptimize(last.K.data());
-  }
-  record(state, *solver, last, iterations);
+  cold_repeated(state, *solver, qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n)), tau);
 }
 
 // A random system drifting smoothly: A_k = A + 0.05 sin(2 pi k / 256) dA, a

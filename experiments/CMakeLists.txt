@@ -6,7 +6,7 @@ set_target_properties(qsddre_experiments PROPERTIES EXPORT_NAME experiments OUTP
 target_link_libraries(qsddre_experiments PUBLIC qsddre_models PRIVATE $<BUILD_INTERFACE:qsddre_warnings>)
 
 add_subdirectory(core)
-add_subdirectory(campaign)
+add_subdirectory(monte_carlo)
 add_subdirectory(study)
 if(QSDDRE_BUILD_EXPERIMENTS)
   add_subdirectory(apps)

@@ -38,6 +38,11 @@ set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
 # message naming the problem, nothing written; tests/BAD_INPUT.md must be the
 # table this run produces (tests/bad_input/bad_input_table.py --write regenerates it).
 find_package(Python3 COMPONENTS Interpreter)
+# No include cycle between folders (docs/architecture.md draws the layers).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME folder_include_cycles
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/folder_includes.py ${PROJECT_SOURCE_DIR})
+endif()
 if(QSDDRE_BUILD_EXPERIMENTS AND Python3_Interpreter_FOUND)
   add_test(NAME bad_input_table
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input_table.py

@@ -31,13 +31,13 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/campaign_executor.hpp"
-#include "experiments/campaign/campaign_journal.hpp"
-#include "experiments/campaign/campaign_summary.hpp"
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/output_files.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/campaign_executor.hpp"
+#include "experiments/monte_carlo/campaign_journal.hpp"
+#include "experiments/monte_carlo/campaign_summary.hpp"
 
 namespace qe = qsddre::experiments;
 namespace fs = std::filesystem;
@@ -286,7 +286,7 @@ int main(int argc, char** argv) {
   } catch (const BadInput& e) {
     std::cerr << "monte_carlo: " << e.what() << "\n";
     return qe::kExitBadInput;
-  } catch (const qe::ScenarioError& e) {
+  } catch (const qe::InputError& e) {
     std::cerr << "monte_carlo: " << e.what() << "\n";
     return qe::kExitBadInput;
   } catch (const std::exception& e) {

@@ -46,8 +46,8 @@ std::string joined(const std::vector<std::string>& v) {
 template <class RegistryT>
 void check_flag(std::string_view flag, const std::string& name, const RegistryT& registry) {
   if (!name.empty() && !registry.contains(name))
-    throw ScenarioError(std::string(flag) + ": unknown " + registry.kind() + " \"" + name +
-                        "\"; valid choices: " + registry.joined_names());
+    throw InputError(std::string(flag) + ": unknown " + registry.kind() + " \"" + name +
+                     "\"; valid choices: " + registry.joined_names());
 }
 
 /// The scenario --help describes: the one --scenario names on this command
@@ -68,7 +68,7 @@ std::string scenario_help(int argc, char** argv, std::filesystem::path file) {
        << s.controller.orientation_solver << "; target (" << s.target.position_m.transpose() << ") m"
        << (s.controller.pitch_override.enabled ? "; pitch override" : "")
        << (s.variants.empty() ? "" : "; variants " + joined(s.variants)) << "\n";
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     os << "  cannot be loaded: " << e.what() << "\n";
   }
   return os.str();
@@ -90,7 +90,7 @@ void apply_overrides(const ExperimentOptions& o, Scenario& s) {
   for (const auto& v : o.variants) {
     const Reading* reading = find_reading(v);
     if (reading == nullptr)
-      throw ScenarioError("--variant: unknown reading \"" + v + "\"; valid choices: " + reading_names());
+      throw InputError("--variant: unknown reading \"" + v + "\"; valid choices: " + reading_names());
     reading->apply(s.controller);
     s.variants.push_back(v);
   }
@@ -135,7 +135,7 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
       if (hash == file_fnv1a64(builtin_scenario_directory() / paper)) options.paper_scenario = true;
     apply_overrides(options, scenario);
     if (options.quick && spec.make_quick) spec.make_quick(scenario);
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     err << spec.name << ": " << e.what() << "\n";
     return kExitBadInput;
   }

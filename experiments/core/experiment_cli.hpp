@@ -77,7 +77,7 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
 
 /// Applies --solver / --translation-solver / --orientation-solver /
 /// --integrator / --controller / --variant to a scenario and re-validates the names
-/// (ScenarioError on an unknown one).
+/// (InputError on an unknown one).
 void apply_overrides(const ExperimentOptions& options, Scenario& scenario);
 
 }  // namespace qsddre::experiments

@@ -76,11 +76,13 @@ FlightOutcome fly(const Scenario& s, const std::string& controller_name, const F
   out.wall_time_s = std::chrono::duration<double>(stop - start).count();
   out.counters = run.counters;
   if (const auto* sddre = dynamic_cast<const control::SddreController*>(core)) {
-    const auto& c = sddre->counters();
-    out.solver_failures = c.translation_failures + c.orientation_failures;
-    out.solver_warm_starts = c.translation_warm_starts + c.orientation_warm_starts;
-    out.solver_fallbacks = c.translation_fallbacks + c.orientation_fallbacks;
-    out.longest_solver_failure_streak = c.longest_failure_streak;
+    const control::SddreCounters c = sddre->counters();
+    out.translation_solves = c.translation;
+    out.orientation_solves = c.orientation;
+    out.solver_failures = c.translation.failures() + c.orientation.failures();
+    out.solver_warm_starts = c.translation.warm_starts + c.orientation.warm_starts;
+    out.solver_fallbacks = c.translation.fallbacks + c.orientation.fallbacks;
+    out.longest_solver_failure_streak = c.longest_failure_streak();
     out.last_solver_failure = sddre->last_failure_message();
   }
 

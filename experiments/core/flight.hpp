@@ -21,6 +21,7 @@
 #include "experiments/core/metrics.hpp"
 #include "experiments/core/scenario.hpp"
 #include "experiments/core/time_series.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solve_stats.hpp"
 
 namespace qsddre::experiments {
 
@@ -32,6 +33,9 @@ struct FlightOutcome {
   double stop_time_s = 0.0;
   FlightMetrics metrics;
   double wall_time_s = 0.0;  ///< the closed-loop run only (construction excluded)
+  /// Riccati solves of each subsystem, by status (SDDRE controllers; empty otherwise)
+  riccati::RiccatiSolveStats translation_solves;
+  riccati::RiccatiSolveStats orientation_solves;
   long solver_failures = 0;  ///< Riccati failures of both subsystems (SDDRE controllers; 0 otherwise)
   long solver_warm_starts = 0;
   long solver_fallbacks = 0;

@@ -111,8 +111,8 @@ std::vector<std::string> JsonNode::strings(std::string_view key) const {
 }
 
 void JsonNode::fail(const std::string& path, const std::string& problem) const {
-  throw ScenarioError(std::string(document_) + " " + std::string(source_) + ": " + (path.empty() ? "/" : path) + ": " +
-                      problem);
+  throw InputError(std::string(document_) + " " + std::string(source_) + ": " + (path.empty() ? "/" : path) + ": " +
+                   problem);
 }
 
 const json& JsonNode::get(std::string_view key) const {
@@ -171,9 +171,9 @@ json parse_json_document(std::string_view text, std::string_view source, std::st
   try {
     return json::parse(text);
   } catch (const json::out_of_range& e) {
-    throw ScenarioError(prefix + overflow_location(text, e.what()) + ": must be finite (" + e.what() + ")");
+    throw InputError(prefix + overflow_location(text, e.what()) + ": must be finite (" + e.what() + ")");
   } catch (const json::exception& e) {
-    throw ScenarioError(prefix + "not valid JSON: " + e.what());
+    throw InputError(prefix + "not valid JSON: " + e.what());
   }
 }
 

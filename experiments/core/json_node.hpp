@@ -3,7 +3,7 @@
 // campaign): every accessor names the JSON-pointer path of the key in its
 // error, so a user is told which key is wrong and why (missing key, wrong
 // type, non-finite number, out-of-range value, unknown key). Errors are
-// ScenarioError("<document> <source>: <path>: <problem>").
+// InputError("<document> <source>: <path>: <problem>").
 //
 // Internal to qsddre::experiments (nlohmann-json is a private dependency):
 // include it from .cpp files only.
@@ -66,7 +66,7 @@ class JsonNode {
 };
 
 /// Parses JSON text; a syntax error or an overflowing literal (1e999, the
-/// only way JSON text carries a non-finite number) becomes a ScenarioError
+/// only way JSON text carries a non-finite number) becomes an InputError
 /// naming the line and key.
 [[nodiscard]] nlohmann::json parse_json_document(std::string_view text, std::string_view source,
                                                  std::string_view document);

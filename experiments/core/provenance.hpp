@@ -1,5 +1,5 @@
 #pragma once
-// provenance.json: what produced a result — git revision, build type,
+// provenance.json (docs/architecture.md, section 5): what produced a result — git revision, build type,
 // compiler, flags, command line, seed, date, the scenario file and its
 // content hash, and the manifest: every file the run wrote into its output
 // directory (experiment_output.hpp removes them before the next run of the

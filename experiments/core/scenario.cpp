@@ -43,7 +43,7 @@ constexpr double kMaxIntegratorStepsPerControlStep = 1e6;
 
 void check_step_counts(const Scenario& s, std::string_view source) {
   const auto fail = [&](const char* path, const std::string& problem) {
-    throw ScenarioError("scenario " + std::string(source) + ": " + path + ": " + problem);
+    throw InputError("scenario " + std::string(source) + ": " + path + ": " + problem);
   };
   const double control_steps = s.final_time_s * s.control_rate_hz;
   if (!(control_steps >= 0.5 && control_steps <= kMaxControlSteps))
@@ -150,8 +150,8 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
 void validate_names(const Scenario& s, std::string_view source) {
   const auto check = [&](std::string_view path, const std::string& name, const auto& registry) {
     if (!registry.contains(name))
-      throw ScenarioError("scenario " + std::string(source) + ": " + std::string(path) + ": unknown " +
-                          registry.kind() + " \"" + name + "\"; valid choices: " + registry.joined_names());
+      throw InputError("scenario " + std::string(source) + ": " + std::string(path) + ": unknown " + registry.kind() +
+                       " \"" + name + "\"; valid choices: " + registry.joined_names());
   };
   for (std::size_t i = 0; i < s.controllers.size(); ++i)
     check("/controllers/" + std::to_string(i), s.controllers[i], control::controller_registry());
@@ -162,7 +162,7 @@ void validate_names(const Scenario& s, std::string_view source) {
 
 Scenario load_scenario(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw ScenarioError("scenario " + path.string() + ": cannot be read");
+  if (!in) throw InputError("scenario " + path.string() + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), path.string());

@@ -3,7 +3,7 @@
 // state, target, final time, control and log rates, integrator, the
 // controllers to fly and all their weights and gains, and the Cobra pitch
 // override. load_scenario() validates everything before any work is done and
-// throws ScenarioError naming the JSON path of the offending key and the
+// throws InputError naming the JSON path of the offending key and the
 // problem (missing key, wrong type, non-finite number, out-of-range value,
 // unknown key, unknown controller / solver / integrator name).
 //
@@ -30,15 +30,11 @@
 #include <string_view>
 #include <vector>
 
+#include "experiments/core/input_error.hpp"
 #include "models/control/controller.hpp"
 #include "models/control/controller_options.hpp"
 
 namespace qsddre::experiments {
-
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct InitialState {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -67,11 +63,11 @@ struct Scenario {
 /// Parses and validates a scenario; source names the file in error messages.
 [[nodiscard]] Scenario parse_scenario(std::string_view json_text, std::string_view source);
 
-/// Reads and validates a scenario file (ScenarioError if unreadable or invalid).
+/// Reads and validates a scenario file (InputError if unreadable or invalid).
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& path);
 
 /// Checks the names a command line may override (controllers, solvers,
-/// integrator) against the registries; throws ScenarioError naming `what`.
+/// integrator) against the registries; throws InputError naming `what`.
 void validate_names(const Scenario& scenario, std::string_view source);
 
 /// Directory of the scenario files shipped with the source tree.

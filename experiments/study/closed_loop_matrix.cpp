@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 #include "experiments/core/flight.hpp"
@@ -54,29 +53,22 @@ std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSer
   return {translation.relative(), orientation.relative()};
 }
 
-// Which solves failed, from the statuses the SDDRE controller logs per row:
-// per subsystem, each failure status with its count and the horizon range.
-std::string solver_failure_detail(const TimeSeries& series) {
-  const std::size_t tau_col = series.column_index("horizon_s");
+// Which solves failed, from the flight's typed per-status counts: per
+// subsystem, each failure status with its count and the horizon range.
+std::string solver_failure_detail(const FlightOutcome& flown) {
   std::ostringstream os;
   os.precision(3);
-  for (const char* subsystem : {"translation", "orientation"}) {
-    const std::size_t status_col = series.column_index(std::string(subsystem) + "_status");
-    std::map<int, long> counts;
-    double tau_min = std::numeric_limits<double>::infinity(), tau_max = 0.0;
-    for (std::size_t r = 0; r < series.row_count(); ++r) {
-      const int status = static_cast<int>(series.value(r, status_col));
-      if (status == static_cast<int>(riccati::RiccatiStatus::Success)) continue;
-      ++counts[status];
-      tau_min = std::min(tau_min, series.value(r, tau_col));
-      tau_max = std::max(tau_max, series.value(r, tau_col));
-    }
-    if (counts.empty()) continue;
+  for (const auto& [subsystem, stats] :
+       {std::pair{"translation", &flown.translation_solves}, std::pair{"orientation", &flown.orientation_solves}}) {
+    if (stats->failures() == 0) continue;
     if (os.tellp() > 0) os << "; ";
     os << subsystem;
-    for (const auto& [status, count] : counts)
-      os << " " << riccati::to_string(static_cast<riccati::RiccatiStatus>(status)) << " x" << count;
-    os << " at tau " << tau_min << ".." << tau_max << " s";
+    for (std::size_t i = 0; i < riccati::kRiccatiStatusCount; ++i) {
+      const auto status = static_cast<riccati::RiccatiStatus>(i);
+      if (status != riccati::RiccatiStatus::Success && stats->statuses[status] > 0)
+        os << " " << riccati::to_string(status) << " x" << stats->statuses[status];
+    }
+    os << " at tau " << stats->min_failed_horizon_s << ".." << stats->max_failed_horizon_s << " s";
   }
   return os.str();
 }
@@ -99,7 +91,7 @@ std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const Ma
       row.position_error_mm = flown.metrics.position_error_mm;
       row.energy = flown.metrics.energy;
       row.solver_failures = flown.solver_failures;
-      row.solver_failure_detail = solver_failure_detail(flown.series);
+      row.solver_failure_detail = solver_failure_detail(flown);
       row.last_solver_failure = flown.last_solver_failure;
       row.solver_fallbacks = flown.solver_fallbacks;
       row.wall_time_per_simulated_s = flown.wall_time_s / std::max(flown.stop_time_s, 1e-9);

@@ -13,20 +13,19 @@
 #include <string_view>
 #include <vector>
 
+#include "models/quadrotor/plant_input.hpp"
+
 namespace qsddre::control {
 
-enum class PlantKind { Quaternion, Euler };
+// The plant's input and kind belong to the plant (models/quadrotor/plant_input.hpp).
+using quadrotor::ControlCommand;
+using quadrotor::PlantKind;
 
 /// Regulation target (paper Section 7: fly to a point and hold it).
 struct Reference {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;  ///< psi_des of Eqs. (26)-(27)
-};
-
-struct ControlCommand {
-  double thrust_n = 0.0;                                ///< T_B
-  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< tau_B = [tau_x, tau_y, tau_z]
 };
 
 class Controller {

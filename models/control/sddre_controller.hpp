@@ -28,26 +28,24 @@
 // Solver objects are created once, in the constructor; compute() does not
 // allocate (a failure message is copied only when a failure happens).
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
 #include "models/control/controller.hpp"
 #include "models/control/controller_options.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solve_stats.hpp"
 
 namespace qsddre::control {
 
 struct SddreCounters {
   long steps = 0;
-  long translation_failures = 0;
-  long orientation_failures = 0;
-  long translation_warm_starts = 0;
-  long orientation_warm_starts = 0;
-  long translation_fallbacks = 0;
-  long orientation_fallbacks = 0;
-  long translation_failure_streak = 0;  ///< consecutive failed steps, now
-  long orientation_failure_streak = 0;
-  long longest_failure_streak = 0;  ///< over the run, either subsystem
+  riccati::RiccatiSolveStats translation;  ///< the translation solves, one per step
+  riccati::RiccatiSolveStats orientation;
+  [[nodiscard]] long longest_failure_streak() const {
+    return std::max(translation.longest_failure_streak, orientation.longest_failure_streak);
+  }
 };
 
 class SddreController final : public Controller {
@@ -64,23 +62,39 @@ class SddreController final : public Controller {
   void reset() override;
   [[nodiscard]] std::string_view solver_failure_limit_message() const override { return failure_limit_message_; }
 
-  [[nodiscard]] const SddreCounters& counters() const { return counters_; }
+  [[nodiscard]] SddreCounters counters() const { return {steps_, translation_.stats, orientation_.stats}; }
   [[nodiscard]] const std::string& last_failure_message() const { return last_failure_; }
-  [[nodiscard]] const riccati::SubsystemRiccatiSolver& translation_solver() const { return *translation_solver_; }
-  [[nodiscard]] const riccati::SubsystemRiccatiSolver& orientation_solver() const { return *orientation_solver_; }
+  [[nodiscard]] const riccati::SubsystemRiccatiSolver& translation_solver() const { return *translation_.solver; }
+  [[nodiscard]] const riccati::SubsystemRiccatiSolver& orientation_solver() const { return *orientation_.solver; }
 
  private:
+  /// One 6 x 3 subsystem of the cascade (translation, Eq. 25; orientation,
+  /// Eq. 28): its solver, its problem (Q, R, F fixed; A, B set every step),
+  /// R^-1, the last good K (F before the first success) and its solve record.
+  struct Subsystem {
+    Subsystem(const char* name, const std::string& solver_name, const SubsystemWeights& weights,
+              const riccati::RiccatiSolverOptions& solver_options);
+    void reset();
+    /// K at (A, B) and the horizon; a failed solve keeps the last good K
+    /// (SolverFailurePolicy::KeepLastGain) and is written to last_failure.
+    riccati::SubsystemRiccatiSolver::Result solve(const Matrix6d& A, const Eigen::Matrix<double, 6, 3>& B,
+                                                  double horizon_s, double t_s, std::string& last_failure);
+    /// u = -R^-1 B^T K x with the last good K (Eqs. 25, 28).
+    [[nodiscard]] Eigen::Vector3d input(const Vector6d& x) const;
+
+    const char* name;
+    std::unique_ptr<riccati::SubsystemRiccatiSolver> solver;
+    riccati::SubsystemProblem problem;
+    Eigen::Matrix3d input_weight_inverse;
+    Matrix6d gain_matrix;  ///< last good K
+    riccati::RiccatiSolveStats stats;
+  };
+
   std::string name_;
   ControllerOptions options_;
-  std::unique_ptr<riccati::SubsystemRiccatiSolver> translation_solver_;
-  std::unique_ptr<riccati::SubsystemRiccatiSolver> orientation_solver_;
-  Eigen::Matrix3d translation_input_weight_inverse_;
-  Eigen::Matrix3d orientation_input_weight_inverse_;
-  riccati::SubsystemProblem translation_problem_;
-  riccati::SubsystemProblem orientation_problem_;
-  Matrix6d translation_gain_matrix_;  ///< last good K_t
-  Matrix6d orientation_gain_matrix_;  ///< last good K_o
-  SddreCounters counters_;
+  Subsystem translation_;
+  Subsystem orientation_;
+  long steps_ = 0;
   std::string last_failure_;
   std::string failure_limit_message_;  ///< set once, when a streak passes the limit
 };

@@ -29,7 +29,7 @@ bool clip(double& value, double lower, double upper) {
 }
 }  // namespace
 
-SaturationFlags saturate(const ActuatorLimits& limits, control::ControlCommand& command) {
+SaturationFlags saturate(const ActuatorLimits& limits, ControlCommand& command) {
   SaturationFlags flags;
   if (!limits.enabled) return flags;
   flags.thrust = clip(command.thrust_n, limits.min_thrust_n, limits.max_thrust_n);

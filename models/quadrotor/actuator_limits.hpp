@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "models/control/controller.hpp"
+#include "models/quadrotor/plant_input.hpp"
 
 namespace qsddre::quadrotor {
 
@@ -35,6 +35,6 @@ struct SaturationFlags {
 /// Clips command in place to the limits (no-op when disabled); returns the
 /// clipped channels. A non-finite command is left as it is (the runner
 /// rejects it with its own status).
-SaturationFlags saturate(const ActuatorLimits& limits, control::ControlCommand& command);
+SaturationFlags saturate(const ActuatorLimits& limits, ControlCommand& command);
 
 }  // namespace qsddre::quadrotor

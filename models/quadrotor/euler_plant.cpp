@@ -27,7 +27,7 @@ Eigen::Matrix3d inverse_euler_kinematic_matrix(const Eigen::Vector3d& rpy) {
 }
 
 EulerState euler_plant_derivative(const QuadrotorParameters& parameters, const EulerState& x,
-                                  const control::ControlCommand& input) {
+                                  const ControlCommand& input) {
   const Eigen::Vector3d rpy = x.segment<3>(es::kEuler);
   const Eigen::Vector3d velocity = x.segment<3>(es::kVelocity);
   const Eigen::Vector3d rate = x.segment<3>(es::kBodyRate);

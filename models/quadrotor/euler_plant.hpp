@@ -40,7 +40,7 @@ struct EulerPlantOptions {
 
 /// The Euler plant's x' as a plain function; precondition cos(pitch) != 0.
 [[nodiscard]] EulerState euler_plant_derivative(const QuadrotorParameters& parameters, const EulerState& x,
-                                                const control::ControlCommand& input);
+                                                const ControlCommand& input);
 
 class EulerPlant final : public QuadrotorPlant {
  public:
@@ -48,7 +48,7 @@ class EulerPlant final : public QuadrotorPlant {
   explicit EulerPlant(const QuadrotorParameters& parameters = {}, const ActuatorLimits& limits = {},
                       const EulerPlantOptions& options = {});
 
-  [[nodiscard]] control::PlantKind kind() const override { return control::PlantKind::Euler; }
+  [[nodiscard]] PlantKind kind() const override { return PlantKind::Euler; }
   [[nodiscard]] std::string_view name() const override { return "euler"; }
   [[nodiscard]] int dimension() const override { return euler_state::kSize; }
   void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dxdt) const override;

@@ -11,9 +11,9 @@
 #include <string>
 #include <string_view>
 
-#include "models/control/controller.hpp"
 #include "models/quadrotor/actuator_limits.hpp"
 #include "models/quadrotor/parameters.hpp"
+#include "models/quadrotor/plant_input.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "solvers/ode/integrator.hpp"
 
@@ -24,17 +24,17 @@ class QuadrotorPlant : public ode::OdeSystem {
   /// Throws std::invalid_argument when parameters or limits are unusable.
   QuadrotorPlant(const QuadrotorParameters& parameters, const ActuatorLimits& limits);
 
-  [[nodiscard]] virtual control::PlantKind kind() const = 0;
+  [[nodiscard]] virtual PlantKind kind() const = 0;
   [[nodiscard]] virtual std::string_view name() const = 0;
 
   /// Zero-order hold: rhs() uses this input until the next call.
-  void hold_input(const control::ControlCommand& command) { input_ = command; }
-  [[nodiscard]] const control::ControlCommand& held_input() const { return input_; }
+  void hold_input(const ControlCommand& command) { input_ = command; }
+  [[nodiscard]] const ControlCommand& held_input() const { return input_; }
 
   [[nodiscard]] const QuadrotorParameters& parameters() const { return parameters_; }
   [[nodiscard]] const ActuatorLimits& actuator_limits() const { return limits_; }
   /// Clips command to the actuator limits (no-op when they are disabled).
-  SaturationFlags saturate(control::ControlCommand& command) const { return quadrotor::saturate(limits_, command); }
+  SaturationFlags saturate(ControlCommand& command) const { return quadrotor::saturate(limits_, command); }
 
   /// Empty when the attitude representation is valid at x; otherwise a
   /// message naming the quantity and its value (Euler plant: |cos(pitch)|
@@ -72,7 +72,7 @@ class QuadrotorPlant : public ode::OdeSystem {
  private:
   QuadrotorParameters parameters_;
   ActuatorLimits limits_;
-  control::ControlCommand input_;
+  ControlCommand input_;
   mutable bool singular_rhs_evaluated_ = false;
 };
 

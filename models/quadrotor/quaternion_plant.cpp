@@ -10,7 +10,7 @@ namespace qs = quaternion_state;
 
 // Eq. (9)
 QuaternionState quaternion_plant_derivative(const QuadrotorParameters& parameters, const QuaternionState& x,
-                                            const control::ControlCommand& input) {
+                                            const ControlCommand& input) {
   const Quaternion q = x.segment<4>(qs::kQuaternion);
   const Eigen::Vector3d velocity = x.segment<3>(qs::kVelocity);
   const Eigen::Vector3d rate = x.segment<3>(qs::kBodyRate);

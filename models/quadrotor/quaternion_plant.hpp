@@ -26,14 +26,13 @@ namespace qsddre::quadrotor {
 
 /// Eq. (9) as a plain function: x' for state x under input u. No allocation.
 [[nodiscard]] QuaternionState quaternion_plant_derivative(const QuadrotorParameters& parameters,
-                                                          const QuaternionState& x,
-                                                          const control::ControlCommand& input);
+                                                          const QuaternionState& x, const ControlCommand& input);
 
 class QuaternionPlant final : public QuadrotorPlant {
  public:
   explicit QuaternionPlant(const QuadrotorParameters& parameters = {}, const ActuatorLimits& limits = {});
 
-  [[nodiscard]] control::PlantKind kind() const override { return control::PlantKind::Quaternion; }
+  [[nodiscard]] PlantKind kind() const override { return PlantKind::Quaternion; }
   [[nodiscard]] std::string_view name() const override { return "quaternion"; }
   [[nodiscard]] int dimension() const override { return quaternion_state::kSize; }
   /// Eq. (9) with the held input.

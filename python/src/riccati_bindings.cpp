@@ -30,6 +30,16 @@ py::dict status_entries(rc::RiccatiStatus status, const std::string& message) {
   return d;
 }
 
+/// A CARE kernel's status: its data were validated before it ran, so never an input error.
+py::dict status_entries(rc::CareStatus status, const std::string& message) {
+  py::dict d;
+  d["status"] = std::string(rc::to_string(status));
+  d["ok"] = status == rc::CareStatus::Success;
+  d["input_error"] = false;
+  d["message"] = message;
+  return d;
+}
+
 rc::DynamicProblem problem_from(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R,
                                 const py::handle& F) {
   rc::DynamicProblem p;

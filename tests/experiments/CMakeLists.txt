@@ -34,7 +34,7 @@ if(QSDDRE_BUILD_EXPERIMENTS)
     COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:cobra> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_flag
       "-DARGS=--no-such-flag" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_bad_input.cmake)
 endif()
-qsddre_add_test(test_fault_injection SOURCES test_fault_injection.cpp LIBS qsddre::experiments)
+qsddre_add_test(test_fault_injection SOURCES test_fault_injection.cpp LIBS qsddre_test_support)
 qsddre_add_test(test_campaign SOURCES test_campaign.cpp LIBS qsddre::experiments)
 if(TARGET monte_carlo)
   qsddre_add_test(test_monte_carlo_cli SOURCES test_monte_carlo_cli.cpp LIBS qsddre::experiments)

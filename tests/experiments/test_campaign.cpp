@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/campaign_run.hpp"
-#include "experiments/campaign/disturbances.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/campaign_run.hpp"
+#include "experiments/monte_carlo/disturbances.hpp"
 #include "models/quadrotor/quaternion_plant.hpp"
 
 namespace qsddre::experiments {

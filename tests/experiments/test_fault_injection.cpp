@@ -10,7 +10,7 @@
 #include "experiments/core/flight.hpp"
 #include "models/control/controller_registry.hpp"
 #include "models/control/sddre_controller.hpp"
-#include "solvers/riccati/fault_injection_solver.hpp"
+#include "tests/support/fault_injection_solver.hpp"
 
 namespace qsddre::experiments {
 namespace {
@@ -109,11 +109,17 @@ TEST(SddreFailurePolicy, HoldsTheLastGoodGainAndCountsEachFailure) {
     EXPECT_EQ(got[k].torque_nm, want[held].torque_nm) << "step " << k;
   }
   EXPECT_NE(want[3].thrust_n, want[2].thrust_n);  // the horizon matters: holding is observable
-  const auto& counters = static_cast<const control::SddreController&>(*faulty).counters();
-  EXPECT_EQ(counters.translation_failures, 2);
-  EXPECT_EQ(counters.orientation_failures, 2);
-  EXPECT_EQ(counters.longest_failure_streak, 2);
-  EXPECT_EQ(counters.translation_failure_streak, 0);  // step 5 succeeded
+  const control::SddreCounters counters = static_cast<const control::SddreController&>(*faulty).counters();
+  EXPECT_EQ(counters.translation.failures(), 2);
+  EXPECT_EQ(counters.orientation.failures(), 2);
+  EXPECT_EQ(counters.longest_failure_streak(), 2);
+  EXPECT_EQ(counters.translation.failure_streak, 0);  // step 5 succeeded
+  // Typed per-status counts: 7 solves, the injected status twice, at t = 1.5 s and 2 s (tf = 10 s).
+  EXPECT_EQ(counters.orientation.statuses.total(), 7);
+  EXPECT_EQ(counters.orientation.statuses[riccati::RiccatiStatus::NotConverged], 2);
+  EXPECT_EQ(counters.orientation.statuses[riccati::RiccatiStatus::Success], 5);
+  EXPECT_EQ(counters.orientation.min_failed_horizon_s, 8.0);
+  EXPECT_EQ(counters.orientation.max_failed_horizon_s, 8.5);
   EXPECT_NE(
       static_cast<const control::SddreController&>(*faulty).last_failure_message().find("injected fault at call 4"),
       std::string::npos);

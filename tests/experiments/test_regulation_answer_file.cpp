@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "experiments/core/flight.hpp"
+#include "models/control/controller_registry.hpp"
 
 namespace qe = qsddre::experiments;
 
@@ -68,4 +69,6 @@ TEST_P(RegulationAnswerFile, MatchesTheStoredTimeSeries) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryController, RegulationAnswerFile, ::testing::Values("pd", "sddre", "sdre", "smc"));
+// Every registered controller: a new one needs its answer file (expected/regulation_2s/).
+INSTANTIATE_TEST_SUITE_P(EveryController, RegulationAnswerFile,
+                         ::testing::ValuesIn(qsddre::control::controller_registry().names()));

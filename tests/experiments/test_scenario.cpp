@@ -31,7 +31,7 @@ std::string regulation_with(const std::string& from, const std::string& to) {
 std::string error_of(const std::string& text) {
   try {
     (void)qe::parse_scenario(text, "test.json");
-  } catch (const qe::ScenarioError& e) {
+  } catch (const qe::InputError& e) {
     return e.what();
   }
   return "";
@@ -113,8 +113,8 @@ TEST(Scenario, UnknownKeyAndBadJsonAreRejected) {
   EXPECT_NE(e3.find("/sddre/translation/R_diag/1: must be > 0, got 0"), std::string::npos) << e3;
 }
 
-TEST(Scenario, UnreadableFileIsAScenarioError) {
-  EXPECT_THROW((void)qe::load_scenario("/nonexistent/scenario.json"), qe::ScenarioError);
+TEST(Scenario, UnreadableFileIsAnInputError) {
+  EXPECT_THROW((void)qe::load_scenario("/nonexistent/scenario.json"), qe::InputError);
 }
 
 TEST(Scenario, WorkBoundsAreCheckedBeforeAnyFlight) {

@@ -1,16 +1,25 @@
 // The SDDRE cascade in closed loop with every registered Riccati solver:
-// each converges, and the solvers that report no failure fly the same
-// trajectory (they compute the same K of the frozen problem, Eq. 15).
+// each converges; every solver but backward-rk4 (which refuses the
+// orientation transient near tf at this step) reports no failure and flies
+// the same trajectory (they compute the same K of the frozen problem, Eq. 15).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "experiments/core/flight.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qe = qsddre::experiments;
+namespace rc = qsddre::riccati;
 
 namespace {
+
+// The solver allowed to fail on this flight: backward-rk4 at the 1 ms step
+// below refuses the orientation transient near tf (its error estimate is
+// above max_error_estimate). At tf = 5 s no exponential overflows.
+const std::set<std::string> kRefusesNearTf = {"backward-rk4"};
 
 /// Section 7.1 scenario scaled down so every solver is cheap: a tenth of the
 /// paper's move, tf = 5 s, 50 Hz control.
@@ -51,11 +60,25 @@ TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
     // (measured 2.58 mm for every solver; a failure holds the last gain for a step, which costs little).
     EXPECT_LT(f.metrics.position_error_mm, 5.0) << solver;
     const double difference_m = max_position_difference(f.series, reference.series);
-    if (f.solver_failures == 0) {
-      // Same K to the solvers' own accuracy: measured max |dp| 5e-11 m for
-      // backward-cvode (at rtol 1e-10; the default is 1e-11) and ~1e-15 m for the closed forms and
-      // Davison-Maki; 1e-9 m is 20x the loosest of them.
+    if (kRefusesNearTf.count(solver) == 0) {
+      // Every other solver must not fail here, and then flies the same
+      // trajectory: the same K to the solvers' own accuracy, measured max |dp|
+      // 5e-11 m for backward-cvode (at rtol 1e-10; the default is 1e-11) and
+      // ~1e-16 m for the closed forms and Davison-Maki; 1e-9 m is 20x the
+      // loosest of them.
+      EXPECT_EQ(f.solver_failures, 0) << solver << ": " << f.last_solver_failure;
       EXPECT_LT(difference_m, 1e-9) << solver;
+    } else {
+      // backward-rk4 at this scenario's 1 ms step refuses the orientation
+      // transient near tf (test_near_tf_refusals): only with its own
+      // InaccurateResult and only at short horizons (measured: 19 refusals of
+      // the orientation solve), counted by status in the flight outcome.
+      for (const auto* solves : {&f.translation_solves, &f.orientation_solves}) {
+        EXPECT_EQ(solves->statuses[rc::RiccatiStatus::InaccurateResult], solves->failures())
+            << solver << ": " << f.last_solver_failure;
+        if (solves->failures() > 0) EXPECT_LT(solves->max_failed_horizon_s, 1.0) << solver;
+      }
+      EXPECT_GT(f.orientation_solves.failures(), 0) << solver << ": the refusal this branch exists for";
     }
     std::printf("%-26s error %.6f mm, failures %ld, max |dp| vs lyapunov-negative %.3e m, wall %.3f s\n",
                 solver.c_str(), f.metrics.position_error_mm, f.solver_failures, difference_m, f.wall_time_s);

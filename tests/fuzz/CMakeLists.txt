@@ -14,7 +14,7 @@ else()
   # Fuzz-only build (clang + ASan is slow to compile): just the parsers under
   # test from qsddre::experiments, not its ~30 other sources.
   get_target_property(_experiments_sources qsddre_experiments SOURCES)
-  list(FILTER _experiments_sources INCLUDE REGEX "experiments/(core/matrix_file|core/scenario|core/readings|core/json_node|campaign/campaign)\\.cpp$")
+  list(FILTER _experiments_sources INCLUDE REGEX "experiments/(core/matrix_file|core/scenario|core/readings|core/json_node|monte_carlo/campaign)\\.cpp$")
   find_package(nlohmann_json 3 REQUIRED)
   target_sources(qsddre_fuzz_entry_points PRIVATE ${_experiments_sources})
   target_link_libraries(qsddre_fuzz_entry_points PUBLIC qsddre::solvers qsddre::models nlohmann_json::nlohmann_json)

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <string_view>
 
-#include "experiments/campaign/campaign.hpp"
 #include "experiments/core/scenario.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
 #include "tests/fuzz/fuzz_entry_points.hpp"
 
 namespace qsddre::fuzz {
@@ -14,9 +14,8 @@ int fuzz_campaign(const std::uint8_t* data, std::size_t size) {
   try {
     // A scenario given by file name resolves in the shipped scenario directory.
     c = experiments::parse_campaign(text, "fuzz.json", experiments::builtin_scenario_directory());
-  } catch (const experiments::ScenarioError& e) {
-    fuzz_require(std::string_view(e.what()).find("fuzz.json") != std::string_view::npos,
-                 "ScenarioError names the source");
+  } catch (const experiments::InputError& e) {
+    fuzz_require(std::string_view(e.what()).find("fuzz.json") != std::string_view::npos, "InputError names the source");
     return 0;
   }
   fuzz_require(c.runs >= 1, "at least one run");

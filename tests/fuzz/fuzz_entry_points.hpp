@@ -18,12 +18,12 @@ namespace qsddre::fuzz {
 int fuzz_matrix_file(const std::uint8_t* data, std::size_t size);
 
 /// Bytes as scenario JSON (experiments/core/scenario): parse_scenario either
-/// returns a scenario whose numbers are finite or throws ScenarioError.
+/// returns a scenario whose numbers are finite or throws InputError.
 int fuzz_scenario(const std::uint8_t* data, std::size_t size);
 
-/// Bytes as campaign JSON (experiments/campaign/campaign): parse_campaign
+/// Bytes as campaign JSON (experiments/monte_carlo/campaign): parse_campaign
 /// either returns a campaign within its documented ranges or throws
-/// ScenarioError naming the source.
+/// InputError naming the source.
 int fuzz_campaign(const std::uint8_t* data, std::size_t size);
 
 /// Bytes -> a small Riccati problem (n 1..8, m 1..n, arbitrary doubles incl.

@@ -12,9 +12,8 @@ int fuzz_scenario(const std::uint8_t* data, std::size_t size) {
   experiments::Scenario s;
   try {
     s = experiments::parse_scenario(text, "fuzz.json");
-  } catch (const experiments::ScenarioError& e) {
-    fuzz_require(std::string_view(e.what()).find("fuzz.json") != std::string_view::npos,
-                 "ScenarioError names the source");
+  } catch (const experiments::InputError& e) {
+    fuzz_require(std::string_view(e.what()).find("fuzz.json") != std::string_view::npos, "InputError names the source");
     return 0;
   }
   // What load_scenario promises about an accepted scenario.

@@ -6,7 +6,7 @@
 
 #include "models/control/controller_registry.hpp"
 #include "models/quadrotor/state_layout.hpp"
-#include "tests/common/paper_controller_options.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace qc = qsddre::control;
 namespace qq = qsddre::quadrotor;
@@ -48,8 +48,8 @@ const Eigen::Vector3d kBelow{0.0, 0.0, -0.3};  // 0.3 m below the target: only a
 // Force and literal readings share B_t = [0; I/m] and R_t, hence K_t; the
 // force reading divides u_t = -R^-1 B^T K x by m, the literal one does not.
 TEST(SddreReadings, LiteralInputIsMTimesTheForceReadingsAcceleration) {
-  qc::ControllerOptions force = qsddre::testing::paper_controller_options(),
-                        literal = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions force = qsddre::testing::regulation_scenario().controller,
+                        literal = qsddre::testing::regulation_scenario().controller;
   force.sdc.translation_input = qq::TranslationInput::Force;
   literal.sdc.translation_input = qq::TranslationInput::PrintedMassScaled;
   const double u_force = vertical_input(force, command("sddre", force, kBelow, Eigen::Vector3d::Zero()));
@@ -61,8 +61,8 @@ TEST(SddreReadings, LiteralInputIsMTimesTheForceReadingsAcceleration) {
 
 // u_t (N) = D v - m K tanh(s / sigma); divided by m (default) or fed as is.
 TEST(SmcReadings, AsPrintedFeedsTheForceAsTheAcceleration) {
-  qc::ControllerOptions def = qsddre::testing::paper_controller_options(),
-                        printed = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions def = qsddre::testing::regulation_scenario().controller,
+                        printed = qsddre::testing::regulation_scenario().controller;
   printed.smc.translation_output = qc::SmcTranslationOutput::AsPrinted;
   const double u_default = vertical_input(def, command("smc", def, kBelow, Eigen::Vector3d::Zero()));
   const double u_printed = vertical_input(printed, command("smc", printed, kBelow, Eigen::Vector3d::Zero()));
@@ -73,8 +73,8 @@ TEST(SmcReadings, AsPrintedFeedsTheForceAsTheAcceleration) {
 }
 
 TEST(SmcReadings, PlusSignFlipsTheCorrection) {
-  qc::ControllerOptions def = qsddre::testing::paper_controller_options(),
-                        plus = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions def = qsddre::testing::regulation_scenario().controller,
+                        plus = qsddre::testing::regulation_scenario().controller;
   plus.smc.tanh_sign = qc::SmcTanhSign::Plus;
   const double u_default = vertical_input(def, command("smc", def, kBelow, Eigen::Vector3d::Zero()));
   const double u_plus = vertical_input(plus, command("smc", plus, kBelow, Eigen::Vector3d::Zero()));
@@ -84,8 +84,8 @@ TEST(SmcReadings, PlusSignFlipsTheCorrection) {
 // s = e + Lambda e has no rate term: at the target position with a vertical
 // velocity the surface is 0 and only the drag compensation D v / m remains.
 TEST(SmcReadings, ErrorOnlySurfaceIgnoresTheVelocity) {
-  qc::ControllerOptions def = qsddre::testing::paper_controller_options(),
-                        error_only = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions def = qsddre::testing::regulation_scenario().controller,
+                        error_only = qsddre::testing::regulation_scenario().controller;
   error_only.smc.surface = qc::SmcSurface::ErrorOnly;
   const Eigen::Vector3d v{0.0, 0.0, 0.4};
   const double u_error_only = vertical_input(error_only, command("smc", error_only, Eigen::Vector3d::Zero(), v));
@@ -98,8 +98,8 @@ TEST(SmcReadings, ErrorOnlySurfaceIgnoresTheVelocity) {
 // At eta = 0 with zero rates W = I and every rate term vanishes: the yaw
 // torque is J_z alpha_z (acceleration reading) or the generalised torque itself.
 TEST(SmcReadings, OrientationTorqueReadingDropsTheInertia) {
-  qc::ControllerOptions def = qsddre::testing::paper_controller_options(),
-                        torque = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions def = qsddre::testing::regulation_scenario().controller,
+                        torque = qsddre::testing::regulation_scenario().controller;
   torque.smc.orientation_units = qc::SmcOrientationUnits::Torque;
   const double yaw_error_rad = -0.1;  // target yaw 0.1 rad, at yaw 0
   const double correction =

@@ -6,7 +6,7 @@
 #include "models/control/controller_registry.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/state_layout.hpp"
-#include "tests/common/paper_controller_options.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace qc = qsddre::control;
 namespace qq = qsddre::quadrotor;
@@ -31,7 +31,7 @@ Eigen::VectorXd state_at(const qc::Controller& c, const Eigen::Vector3d& p, cons
 class EveryController : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
-  const qc::ControllerOptions options = qsddre::testing::paper_controller_options();
+  const qc::ControllerOptions options = qsddre::testing::regulation_scenario().controller;
   auto controller = qc::controller_registry().create(GetParam(), options);
   qc::Reference target;
   target.position_m = {-2, 3, 1.5};
@@ -46,7 +46,7 @@ TEST_P(EveryController, AtTheTargetCommandsHoverThrustAndZeroTorque) {
 }
 
 TEST_P(EveryController, DiagnosticsAreFinite) {
-  auto controller = qc::controller_registry().create(GetParam(), qsddre::testing::paper_controller_options());
+  auto controller = qc::controller_registry().create(GetParam(), qsddre::testing::regulation_scenario().controller);
   qc::Reference target;
   target.position_m = {-2, 3, 1.5};
   Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
@@ -65,18 +65,19 @@ TEST_P(EveryController, DiagnosticsAreFinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, EveryController, ::testing::Values("pd", "sddre", "sdre", "smc"));
+// Every registered controller, so that a new one is tested without editing this file.
+INSTANTIATE_TEST_SUITE_P(Registered, EveryController, ::testing::ValuesIn(qc::controller_registry().names()));
 
 TEST(ControllerRegistry, ListsTheBuiltinsSortedAndRoundTrips) {
   const auto names = qc::controller_registry().names();
   EXPECT_EQ(names, (std::vector<std::string>{"pd", "sddre", "sdre", "smc"}));
   for (const auto& n : names)
-    EXPECT_EQ(qc::controller_registry().create(n, qsddre::testing::paper_controller_options())->name(), n);
+    EXPECT_EQ(qc::controller_registry().create(n, qsddre::testing::regulation_scenario().controller)->name(), n);
 }
 
 TEST(SddreController, QAndMinusQGiveTheSameCommand) {
   for (const char* name : {"sddre", "sdre"}) {
-    auto controller = qc::controller_registry().create(name, qsddre::testing::paper_controller_options());
+    auto controller = qc::controller_registry().create(name, qsddre::testing::regulation_scenario().controller);
     qc::Reference target;
     target.position_m = {-2, 3, 1.5};
     Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
@@ -97,7 +98,7 @@ TEST(SddreController, QAndMinusQGiveTheSameCommand) {
 }
 
 TEST(SddreController, UnknownSolverNameThrowsListingTheChoices) {
-  qc::ControllerOptions o = qsddre::testing::paper_controller_options();
+  qc::ControllerOptions o = qsddre::testing::regulation_scenario().controller;
   o.translation_solver = "no-such-solver";
   EXPECT_THROW((void)qc::controller_registry().create("sddre", o), qsddre::UnknownNameError);
 }

@@ -57,7 +57,7 @@ class PlantIntegratorTest : public ::testing::TestWithParam<std::string> {
 
 TEST_P(PlantIntegratorTest, HoverEquilibriumStaysPut) {
   auto integrator = make();
-  const control::ControlCommand hover{parameters.hover_thrust_n(), Eigen::Vector3d::Zero()};
+  const ControlCommand hover{parameters.hover_thrust_n(), Eigen::Vector3d::Zero()};
   QuaternionPlant quaternion_plant(parameters);
   EulerPlant euler_plant(parameters);
   for (QuadrotorPlant* plant :
@@ -95,7 +95,7 @@ TEST_P(PlantIntegratorTest, FreeFallAndClimbMatchAnalyticDragSolution) {
          {static_cast<QuadrotorPlant*>(&quaternion_plant), static_cast<QuadrotorPlant*>(&euler_plant)}) {
       plant->hold_input({thrust_n, Eigen::Vector3d::Zero()});
       Eigen::VectorXd x = plant->rest_state(x0, rpy);
-      x.segment<3>(plant->kind() == control::PlantKind::Quaternion ? qs::kVelocity : es::kVelocity) = v0;
+      x.segment<3>(plant->kind() == PlantKind::Quaternion ? qs::kVelocity : es::kVelocity) = v0;
       fly(*plant, *integrator, duration_s, x);
       EXPECT_TRUE(testing::matrices_near(plant->position_m(x), x_expected, tolerance(duration_s, 1e-10)))
           << plant->name();
@@ -131,7 +131,8 @@ TEST_P(PlantIntegratorTest, TorqueFreeRigidBodyConservesEnergyAndMomentum) {
   EXPECT_TRUE(testing::matrices_near(world_momentum(x), h0, allowed, h0.norm()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, PlantIntegratorTest, ::testing::Values("cvode", "rk4"));
+// Every registered integrator, so that a new one is tested without editing this file.
+INSTANTIATE_TEST_SUITE_P(Integrators, PlantIntegratorTest, ::testing::ValuesIn(ode::integrator_registry().names()));
 
 TEST(PlantAgreement, QuaternionAndEulerModelsAgreeOnOpenLoopManoeuvre) {
   const QuadrotorParameters parameters;
@@ -145,8 +146,8 @@ TEST(PlantAgreement, QuaternionAndEulerModelsAgreeOnOpenLoopManoeuvre) {
   double max_abs_pitch = 0.0;
   for (long k = 0; k < 3000; ++k) {
     const double t = k * 1e-3;
-    const control::ControlCommand u{parameters.hover_thrust_n() * (1.0 + 0.2 * std::sin(t)),
-                                    2e-3 * Eigen::Vector3d(std::sin(2 * t), std::cos(3 * t), 0.5 * std::sin(t))};
+    const ControlCommand u{parameters.hover_thrust_n() * (1.0 + 0.2 * std::sin(t)),
+                           2e-3 * Eigen::Vector3d(std::sin(2 * t), std::cos(3 * t), 0.5 * std::sin(t))};
     quaternion_plant.hold_input(u);
     euler_plant.hold_input(u);
     ASSERT_TRUE(qi->integrate(quaternion_plant, t, t + 1e-3, xq).ok());
@@ -182,7 +183,7 @@ TEST(EulerPlant, KinematicMatrixInverseAndSingularityReport) {
 
 TEST(ActuatorLimits, SaturationClipsAndFlags) {
   ActuatorLimits limits;
-  control::ControlCommand command{10.0, Eigen::Vector3d(0.5, -0.5, 0.01)};
+  ControlCommand command{10.0, Eigen::Vector3d(0.5, -0.5, 0.01)};
   EXPECT_FALSE(saturate(limits, command).any());  // disabled by default
   limits.enabled = true;
   limits.max_thrust_n = 8.0;

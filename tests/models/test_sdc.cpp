@@ -21,7 +21,7 @@ constexpr double kRoundOff = 1e-13;
 
 struct Sample {
   QuaternionState x;
-  control::ControlCommand u;
+  ControlCommand u;
 };
 
 Sample random_sample(std::mt19937& rng) {

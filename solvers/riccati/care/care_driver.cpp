@@ -85,14 +85,14 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
     solution.report = pencil_.solve(A, B, Q, R, kernel, X);
     root_computed = solution.report.ok();
   } else if (!have_S_) {
-    solution.report.status = RiccatiStatus::NoStabilizingSolution;
+    solution.report.status = CareStatus::NoStabilizingSolution;
     solution.report.message = "R is singular (rcond_1(R) = " + format_number(0.0) +
                               "): S = B R^-1 B^T does not exist, only the pencil method applies";
   } else if (method == CareAlgorithm::Schur) {
     solution.report = schur_.solve_schur(A, S_, Q, kernel, X);
     // The Schur kernel returns its root also when its residual check refuses
     // it: the forward error bound decides here.
-    root_computed = solution.report.ok() || solution.report.status == RiccatiStatus::InaccurateResult;
+    root_computed = solution.report.ok() || solution.report.status == CareStatus::InaccurateResult;
   } else {
     const SignCareReport sign = sign_.solve(A, S_, Q, kernel);
     solution.report.status = sign.status;
@@ -107,7 +107,7 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
     solution.report.refinement_steps = refine(A, Q, options.kernel.max_refinement_steps, X);
   solution.X = X;
   if (!have_S_) {  // pencil root of a CARE with singular R: no Riccati operator to bound it with
-    solution.report.status = RiccatiStatus::InaccurateResult;
+    solution.report.status = CareStatus::InaccurateResult;
     solution.report.message = "R is singular: the pencil root has no condition estimate or forward error bound";
     return solution;
   }
@@ -115,7 +115,7 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
   CareReport& report = solution.report;
   report.relative_residual = solution.condition.relative_residual;
   if (!solution.condition.ok) {
-    report.status = RiccatiStatus::InaccurateResult;
+    report.status = CareStatus::InaccurateResult;
     report.message =
         "no forward error bound for the " + std::string(to_string(method)) + " root: " + solution.condition.message;
     return solution;
@@ -132,10 +132,10 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
   const std::string condition_text = "condition number " + format_number(solution.condition_number()) +
                                      ", relative residual " + format_number(report.relative_residual);
   if (ferr <= options.forward_error_tolerance && !(near_axis && ferr > options.closed_loop_axis_tolerance)) {
-    report.status = RiccatiStatus::Success;
+    report.status = CareStatus::Success;
     report.message.clear();
   } else if (near_axis) {
-    report.status = RiccatiStatus::HamiltonianImaginaryAxis;
+    report.status = CareStatus::HamiltonianImaginaryAxis;
     report.message =
         "closed-loop eigenvalue " + format_number(c.closest_eigenvalue_real) +
         (c.closest_eigenvalue_imag < 0 ? " - " : " + ") + format_number(std::abs(c.closest_eigenvalue_imag)) +
@@ -144,7 +144,7 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
         condition_text + "): indistinguishable from a Hamiltonian eigenvalue on the axis, where no " +
         (options.root == RootSign::Stabilizing ? "stabilising" : "anti-stabilising") + " root exists";
   } else {
-    report.status = RiccatiStatus::InaccurateResult;
+    report.status = CareStatus::InaccurateResult;
     report.message = ferr_text + " exceeds the tolerance " + format_number(options.forward_error_tolerance) + " (" +
                      condition_text + ")";
     if (report.rcond_u11 < 1e3 * std::numeric_limits<double>::epsilon())
@@ -201,7 +201,7 @@ CareSolution CareDriver::solve_validated(const Eigen::Ref<const Matrix>& A, cons
     CareSolution overflow;
     overflow.rcond_r = rcond_r;
     overflow.method = options.algorithm;
-    overflow.report.status = RiccatiStatus::NonFiniteIntermediate;
+    overflow.report.status = CareStatus::NonFiniteIntermediate;
     overflow.report.message = "S = B R^-1 B^T overflowed (||B||_F = " + format_number(B.norm()) +
                               ", rcond_1(R) = " + format_number(rcond_r) + "): the CARE's quadratic term is not finite";
     return overflow;

@@ -13,6 +13,24 @@
 
 namespace qsddre::riccati {
 
+std::string_view to_string(CareStatus status) {
+  switch (status) {
+    case CareStatus::Success:
+      return "success";
+    case CareStatus::HamiltonianImaginaryAxis:
+      return "hamiltonian-imaginary-axis";
+    case CareStatus::NoStabilizingSolution:
+      return "no-stabilizing-solution";
+    case CareStatus::NotConverged:
+      return "not-converged";
+    case CareStatus::InaccurateResult:
+      return "inaccurate-result";
+    case CareStatus::NonFiniteIntermediate:
+      return "non-finite-intermediate";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // dgees selectors: eigenvalues that go to the top-left block T11.
@@ -71,7 +89,7 @@ CareReport CareSolver::finish(const Eigen::Ref<const Matrix>& A, const Eigen::Re
                               CareReport report) {
   report.relative_residual = relative_residual(A, S, Q, X);
   if (!(report.relative_residual <= options.max_relative_residual)) {
-    report.status = RiccatiStatus::InaccurateResult;
+    report.status = CareStatus::InaccurateResult;
     report.message = residual_refusal(report.relative_residual, options);
   }
   return report;
@@ -93,7 +111,7 @@ CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A,
                                               const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
                                               Eigen::Ref<Matrix> X, CareReport report) {
   report = finish(A, S, Q, options, X, std::move(report));
-  if (report.status != RiccatiStatus::InaccurateResult || options.max_refinement_steps <= 0) return report;
+  if (report.status != CareStatus::InaccurateResult || options.max_refinement_steps <= 0) return report;
   // Newton refinement in correction form: with R(X) the residual and
   // Ac = A - S X, R(X + D) = R(X) + Ac^T D + D Ac - D S D, so D from the
   // Lyapunov equation Ac^T D + D Ac + R(X) = 0 removes R to first order. D is
@@ -119,7 +137,7 @@ CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A,
   X = X_iter_;
   report.relative_residual = best_residual;
   if (best_residual <= options.max_relative_residual) {
-    report.status = RiccatiStatus::Success;
+    report.status = CareStatus::Success;
     report.message.clear();
   } else {
     report.message = residual_refusal(best_residual, options) + " after " + std::to_string(report.refinement_steps) +
@@ -250,7 +268,7 @@ CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen
   // LAPACK must not see Inf/NaN (dgebal stops the process on them): finite
   // input can still overflow in S = B R^-1 B^T.
   if (!H.allFinite()) {
-    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.status = CareStatus::NonFiniteIntermediate;
     report.message = "the Hamiltonian [[A, -S], [-Q, -A^T]] is not finite (S = B R^-1 B^T overflowed: ||S||_F = " +
                      format_number(S.norm()) + ")";
     return report;
@@ -266,7 +284,7 @@ CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen
   dgees_("V", "S", stabilizing ? &select_open_left_half_plane : &select_open_right_half_plane, &n2, T.data(), &n2,
          &sdim, wr_.data(), wi_.data(), U.data(), &n2, work_.data(), &lwork, bwork_.data(), &info, 1, 1);
   if (info != 0 && info != n2 + 2) {
-    report.status = RiccatiStatus::NotConverged;
+    report.status = CareStatus::NotConverged;
     report.message = "real Schur decomposition of the Hamiltonian failed (dgees info = " + std::to_string(info) + ")";
     return report;
   }
@@ -275,7 +293,7 @@ CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen
   (wr.cwiseAbs()).minCoeff(&closest);
   const double axis_tolerance = options.imaginary_axis_tolerance * h_norm;
   if (std::abs(wr(closest)) <= axis_tolerance || info == n2 + 2 || sdim != n) {
-    report.status = RiccatiStatus::HamiltonianImaginaryAxis;
+    report.status = CareStatus::HamiltonianImaginaryAxis;
     report.message = "Hamiltonian eigenvalue " + format_number(wr(closest)) + (wi(closest) < 0 ? " - " : " + ") +
                      format_number(std::abs(wi(closest))) + "i lies within " + format_number(axis_tolerance) +
                      " of the imaginary axis (tolerance " + format_number(options.imaginary_axis_tolerance) +
@@ -294,7 +312,7 @@ CareReport CareSolver::schur_core(const Eigen::Ref<const Matrix>& A, const Eigen
     dgecon_("1", &n, U11.data(), &n, &u11_norm, &report.rcond_u11, gecon_work_.data(), iwork_.data(), &info, 1);
   }
   if (!(report.rcond_u11 >= options.min_rcond_u11)) {
-    report.status = RiccatiStatus::NoStabilizingSolution;
+    report.status = CareStatus::NoStabilizingSolution;
     report.message = "basis U11 of the " + std::string(stabilizing ? "stable" : "anti-stable") +
                      " invariant subspace is singular: rcond(U11) = " + format_number(report.rcond_u11) + " < " +
                      format_number(options.min_rcond_u11);

@@ -36,12 +36,13 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <string_view>
 
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 namespace qsddre::riccati {
 
+enum class RootSign { Stabilizing, AntiStabilizing };
 enum class Balancing { Off, On };
 enum class Decoupling { Off, On };
 
@@ -82,8 +83,30 @@ struct CareOptions {
   int max_sign_iterations = 60;
 };
 
+enum class CareStatus {
+  Success,
+  HamiltonianImaginaryAxis,  ///< eigenvalue of the Hamiltonian within tolerance of the imaginary axis
+  NoStabilizingSolution,     ///< the requested root does not exist / basis U11 singular
+  NotConverged,              ///< dgees, the Newton or the sign iteration did not converge
+  InaccurateResult,          ///< relative residual above max_relative_residual
+  NonFiniteIntermediate,     ///< the Hamiltonian or an iterate formed from finite input is not finite
+};
+
+[[nodiscard]] std::string_view to_string(CareStatus status);
+
+/// How the closed-form and steady-state solvers find the CARE root(s)
+/// (finite_horizon/care_root_tracker.hpp):
+/// SignFunction: both roots from one matrix sign function of the Hamiltonian
+///   (sign_function_care.hpp); no warm start (it does not need one), falls back to
+///   Schur when it fails. The fastest on the quadrotor subsystems.
+/// Schur: ordered Schur form of the Hamiltonian for every new problem.
+/// Newton: Newton–Kleinman from the previous root when warm_start is On
+///   (Schur for the first call and as fall-back).
+enum class CareMethod { SignFunction, Schur, Newton };
+enum class WarmStart { Off, On };
+
 struct CareReport {
-  RiccatiStatus status = RiccatiStatus::Success;
+  CareStatus status = CareStatus::Success;
   std::string message;  ///< empty on success; names the quantity and its value otherwise
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< ||res||_F / ||X||_F
   double rcond_u11 = std::numeric_limits<double>::quiet_NaN();  ///< dgecon, 1-norm (Schur only; min over groups)
@@ -96,7 +119,7 @@ struct CareReport {
   int refinement_steps = 0;   ///< Newton refinement steps taken after the Schur method (max_refinement_steps)
   bool fell_back = false;     ///< Newton (or the sign method) did not converge; result is from the Schur method
   bool warm_started = false;  ///< started from the previous root (Newton–Kleinman)
-  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+  [[nodiscard]] bool ok() const { return status == CareStatus::Success; }
 };
 
 class CareSolver {

@@ -47,7 +47,7 @@ CareReport ExtendedPencilCare::solve(const Eigen::Ref<const Matrix>& A, const Ei
   extended_.block(n2, n, m, n) = B.transpose();
   extended_.block(n2, n2, m, m) = R / sigma;
   if (!extended_.allFinite()) {
-    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.status = CareStatus::NonFiniteIntermediate;
     report.message = "the extended pencil [[A, 0, B], [-Q, -A^T, 0], [0, B^T, R]] is not finite";
     return report;
   }
@@ -76,7 +76,7 @@ CareReport ExtendedPencilCare::solve(const Eigen::Ref<const Matrix>& A, const Ei
          compressed_N_.data(), &order, &sdim, alpha_real_.data(), alpha_imag_.data(), beta_.data(), &left_dummy, &one,
          right_vectors_.data(), &order, work_.data(), &lwork, bwork_.data(), &info, 1, 1, 1);
   if (info != 0 && info != order + 2 && info != order + 3) {
-    report.status = RiccatiStatus::NotConverged;
+    report.status = CareStatus::NotConverged;
     report.message =
         "QZ decomposition of the compressed extended pencil failed (dgges info = " + std::to_string(info) + ")";
     return report;
@@ -97,7 +97,7 @@ CareReport ExtendedPencilCare::solve(const Eigen::Ref<const Matrix>& A, const Ei
     }
   }
   if (std::abs(closest_real) <= axis_tolerance || info == order + 2 || info == order + 3 || sdim != kn) {
-    report.status = RiccatiStatus::HamiltonianImaginaryAxis;
+    report.status = CareStatus::HamiltonianImaginaryAxis;
     report.message = "extended Hamiltonian pencil: eigenvalue " + format_number(closest_real) +
                      (closest_imag < 0 ? " - " : " + ") + format_number(std::abs(closest_imag)) +
                      "i is the closest to the imaginary axis (tolerance " + format_number(axis_tolerance) + "); " +
@@ -117,7 +117,7 @@ CareReport ExtendedPencilCare::solve(const Eigen::Ref<const Matrix>& A, const Ei
   if (info == 0)
     dgecon_("1", &kn, U11_.data(), &kn, &u11_norm, &report.rcond_u11, gecon_work_.data(), iwork_.data(), &info, 1);
   if (!(report.rcond_u11 >= options.min_rcond_u11)) {
-    report.status = RiccatiStatus::NoStabilizingSolution;
+    report.status = CareStatus::NoStabilizingSolution;
     report.message = "the " + std::string(stabilizing ? "stable" : "anti-stable") +
                      " deflating subspace of the extended pencil is not a graph over x: rcond(U11) = " +
                      format_number(report.rcond_u11) + " < " + format_number(options.min_rcond_u11);

@@ -98,7 +98,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       // Cheap singularity signal (pivot spread of U; the 1-norm rcond
       // estimate would cost as much as the inverse itself).
       if (!(pivot_ratio > 1e2 * kUnitRoundoff)) {
-        report.status = RiccatiStatus::HamiltonianImaginaryAxis;
+        report.status = CareStatus::HamiltonianImaginaryAxis;
         report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot ratio " +
                          format_number(pivot_ratio) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
         return false;
@@ -114,7 +114,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     if (final_step) return true;
     if (change <= kQuadraticRegime * z_norm) final_step = true;
   }
-  report.status = RiccatiStatus::NotConverged;
+  report.status = CareStatus::NotConverged;
   report.message = "sign iteration of the Hamiltonian did not converge in " + std::to_string(report.iterations) +
                    " steps (max_sign_iterations); slow convergence means eigenvalues close to the imaginary axis";
   return false;
@@ -192,14 +192,14 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   }
   if (!(report.basis_conditioning >= options.min_rcond_u11) || !stabilizing_.allFinite() ||
       !anti_stabilizing_.allFinite()) {
-    report.status = RiccatiStatus::NoStabilizingSolution;
+    report.status = CareStatus::NoStabilizingSolution;
     report.message = "sign-function CARE: a basis of an invariant subspace is singular (conditioning " +
                      format_number(report.basis_conditioning) + "): one of the two roots does not exist";
     return report;
   }
   for (const double* residual : {&report.stabilizing_relative_residual, &report.anti_stabilizing_relative_residual}) {
     if (report.ok() && !(*residual <= options.max_relative_residual)) {
-      report.status = RiccatiStatus::InaccurateResult;
+      report.status = CareStatus::InaccurateResult;
       report.message = "sign-function CARE roots: relative residual " + format_number(*residual) + " exceeds " +
                        format_number(options.max_relative_residual) + " (basis conditioning " +
                        format_number(report.basis_conditioning) + ")";

@@ -57,7 +57,7 @@
 namespace qsddre::riccati {
 
 struct SignCareReport {
-  RiccatiStatus status = RiccatiStatus::Success;
+  CareStatus status = CareStatus::Success;
   std::string message;
   int iterations = 0;  ///< Newton plus Newton–Schulz steps
   double stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
@@ -69,7 +69,7 @@ struct SignCareReport {
   /// true if the top-block extraction was not accurate enough (or W12 was
   /// ill-conditioned) and the roots come from the least-squares extraction
   bool least_squares_extraction = false;
-  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+  [[nodiscard]] bool ok() const { return status == CareStatus::Success; }
 };
 
 template <int N>

@@ -139,6 +139,16 @@ bool scaling_and_squaring(Square<N> A, Square<N>& result, ExponentialReport& rep
 
 }  // namespace
 
+std::string_view to_string(ExponentialStatus status) {
+  switch (status) {
+    case ExponentialStatus::Success:
+      return "success";
+    case ExponentialStatus::Overflow:
+      return "exponential-overflow";
+  }
+  return "unknown";
+}
+
 template <int N>
 ExponentialReport matrix_exponential(const Eigen::Matrix<double, N, N>& M, double t_s,
                                      Eigen::Matrix<double, N, N>& result, double max_norm) {
@@ -154,7 +164,7 @@ ExponentialReport matrix_exponential(const Eigen::Matrix<double, N, N>& M, doubl
     os.precision(6);
     os << "matrix exponential exp(M t) overflowed: t = " << t_s << " s, ||M t||_F = " << (M * t_s).norm()
        << ", ||exp(M t)||_F = " << report.norm << " (limit " << max_norm << ")";
-    report.status = RiccatiStatus::ExponentialOverflow;
+    report.status = ExponentialStatus::Overflow;
     report.message = os.str();
   }
   return report;

@@ -9,18 +9,24 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
-
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include <string_view>
 
 namespace qsddre::riccati {
 
+enum class ExponentialStatus {
+  Success,
+  Overflow,  ///< exp(M t) not finite, or ||exp(M t)||_F above the caller's limit
+};
+
+[[nodiscard]] std::string_view to_string(ExponentialStatus status);
+
 struct ExponentialReport {
-  RiccatiStatus status = RiccatiStatus::Success;
+  ExponentialStatus status = ExponentialStatus::Success;
   std::string message;
   double norm = std::numeric_limits<double>::quiet_NaN();  ///< ||exp(M t)||_F (growth signal)
   int pade_degree = 0;  ///< m of the [m/m] Pade approximant (fixed sizes; 0 when Eigen chose it or M t is not finite)
   int squarings = 0;    ///< s: exp(M t) = r_m(M t 2^-s)^(2^s) (fixed sizes)
-  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+  [[nodiscard]] bool ok() const { return status == ExponentialStatus::Success; }
 };
 
 /// result = exp(M * t_s). ExponentialOverflow when an entry of the result is

@@ -53,7 +53,6 @@ template <int N, int M>
 void BackwardIntegrationSolver<N, M>::resize(Eigen::Index n) {
   if (ode_.n() == n && answer_state_.size() == packed_size(n)) return;
   ode_ = RiccatiOde<N>(n);
-  S_.setZero(n, n);
   K_comparison_.setZero(n, n);
   answer_state_.setZero(packed_size(n));
   comparison_state_.setZero(packed_size(n));
@@ -81,10 +80,7 @@ ode::IntegrationResult BackwardIntegrationSolver<N, M>::run(ode::Integrator& int
 template <int N, int M>
 void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_s, Result& result) {
   resize(p.A.rows());
-  r_factor_.compute(p.R);
-  rinv_bt_ = r_factor_.solve(p.B.transpose());
-  S_.noalias() = p.B * rinv_bt_;  // S = B R^-1 B^T
-  ode_.set_coefficients(p.A, S_, p.Q);
+  ode_.set_coefficients(p.A, coupling_.compute(p.B, p.R), p.Q);  // S = B R^-1 B^T
   RiccatiOde<N>::pack(p.F, answer_state_);
   comparison_state_ = answer_state_;
   result.K = p.F;

@@ -34,6 +34,7 @@
 
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/input_coupling.hpp"
 #include "solvers/riccati/finite_horizon/riccati_ode.hpp"
 
 namespace qsddre::riccati {
@@ -65,9 +66,8 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   std::unique_ptr<ode::Integrator> comparison_integrator_;
   int answer_pieces_;
   RiccatiOde<N> ode_;
-  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
-  Eigen::Matrix<double, M, N> rinv_bt_;
-  MatN S_, K_comparison_;
+  InputCoupling<N, M> coupling_;
+  MatN K_comparison_;
   Eigen::VectorXd answer_state_, comparison_state_;
 };
 

@@ -9,6 +9,7 @@
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/dense/small_product.hpp"
 #include "solvers/riccati/exponential/matrix_exponential.hpp"
+#include "solvers/riccati/finite_horizon/kernel_status.hpp"
 
 namespace qsddre::riccati {
 
@@ -51,13 +52,13 @@ bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
     work_ = -exponent_;  // Acl
     LyapunovReport lyap = lyapunov_.factorize(work_);
     if (lyap.ok() && !have_e) {
-      work2_ = -S_;
+      work2_ = -coupling_.S();
       E_.resize(work2_.rows(), work2_.cols());  // dynamic size: E_ may never have been sized
       lyap = lyapunov_.solve_factored(work2_, E_);
     }
     if (!lyap.ok()) {
       result.diagnostics = care_diagnostics_;
-      result.status = lyap.status;
+      result.status = to_riccati_status(lyap.status);
       result.message = "Lyapunov equation (22) for E: " + lyap.message;
       return false;
     }
@@ -69,25 +70,20 @@ bool ClosedFormRiccatiSolver<N, M>::solve_equation_22(Result& result) {
 template <int N, int M>
 bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   cache_valid_ = false;
-  // S = B R^-1 B^T
-  r_factor_.compute(p.R);
-  b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
-  multiply(S_, b_rinv_, p.B.transpose());
+  const MatN& S = coupling_.compute(p.B, p.R);  // S = B R^-1 B^T
   // K_ss, the chosen root of the CARE (Eq. 16)
-  const CareReport care = tracker_.solve(p, S_);
-  RiccatiDiagnostics& d = care_diagnostics_;
-  d = RiccatiDiagnostics{};
-  record_care_report(care, d);
+  const CareReport care = tracker_.solve(p, S);
+  care_diagnostics_ = to_riccati_diagnostics(care);
   if (!care.ok()) {
-    result.diagnostics = d;
-    result.status = care.status;
+    result.diagnostics = care_diagnostics_;
+    result.status = to_riccati_status(care.status);
     result.message = care.message;
     return false;
   }
   K_ss_ = tracker_.root();
   // -Acl = S K_ss - A (exponent_ becomes -T if Eq. 21 is evaluated in Schur coordinates)
   exponent_ = -p.A;
-  multiply_add(exponent_, S_, K_ss_);
+  multiply_add(exponent_, S, K_ss_);
   if (!solve_equation_22(result)) return false;
   work_ = 0.5 * (E_ + E_.transpose());
   E_ = work_;
@@ -99,7 +95,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   if (!terminal_is_root_) {
     const double rcond = invert_with_reciprocal_condition(work_, D_, lu_);  // D_ = Pf
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
-      result.diagnostics = d;
+      result.diagnostics = care_diagnostics_;
       result.status = RiccatiStatus::SingularTerminalDifference;
       result.message =
           "F - K_ss is singular: rcond(F - K_ss) = 1 / (||F - K_ss||_F ||(F - K_ss)^-1||_F) = " + format_number(rcond) +
@@ -138,7 +134,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   const ExponentialReport ex = matrix_exponential<N>(exponent_, tau, exp_);
   result.diagnostics.exponential_norm = ex.norm;
   if (!ex.ok()) {
-    result.status = ex.status;
+    result.status = to_riccati_status(ex.status);
     result.message = "exp(-Acl tau) in Eq. (21): " + ex.message;
     return;
   }

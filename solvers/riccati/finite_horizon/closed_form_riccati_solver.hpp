@@ -39,8 +39,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "solvers/riccati/care/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon/care_root_tracker.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/input_coupling.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 namespace qsddre::riccati {
@@ -69,16 +70,15 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   RiccatiSolverOptions options_;
   CareRootTracker<N, M> tracker_;
   LyapunovSolver lyapunov_;
-  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
+  InputCoupling<N, M> coupling_;
   Eigen::PartialPivLU<MatN> lu_;
   bool cache_valid_ = false;
   bool terminal_is_root_ = false;
   MatN last_F_;
-  // Cached per frozen problem: S, K_ss, exponent -Acl (or -T), E (Eq. 22),
-  // D = Pf - E, Schur vectors V of Acl when schur_coordinates_
-  MatN S_, K_ss_, exponent_, E_, D_, V_, work_, work2_, exp_, P_;
+  // Cached per frozen problem: K_ss, exponent -Acl (or -T), E (Eq. 22),
+  // D = Pf - E, Schur vectors V of Acl when schur_coordinates_ (S in coupling_)
+  MatN K_ss_, exponent_, E_, D_, V_, work_, work2_, exp_, P_;
   bool schur_coordinates_ = false;
-  Eigen::Matrix<double, N, M> b_rinv_;
   double e_norm_ = 0.0, d_norm_ = 0.0;
   RiccatiDiagnostics care_diagnostics_;
 };

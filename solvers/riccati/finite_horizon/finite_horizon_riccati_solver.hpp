@@ -22,6 +22,7 @@
 #include <string_view>
 
 #include "solvers/common/registry.hpp"
+#include "solvers/riccati/care/care_solver.hpp"
 
 namespace qsddre::riccati {
 
@@ -91,17 +92,6 @@ struct RiccatiCounters {
   long warm_starts = 0;
   long fallbacks = 0;
 };
-
-/// How the closed-form and steady-state solvers find the CARE root(s):
-/// SignFunction: both roots from one matrix sign function of the Hamiltonian
-///   (sign_function_care.hpp); no warm start (it does not need one), falls back to
-///   Schur when it fails. The fastest on the quadrotor subsystems.
-/// Schur: ordered Schur form of the Hamiltonian for every new problem.
-/// Newton: Newton–Kleinman from the previous root when warm_start is On
-///   (Schur for the first call and as fall-back).
-enum class CareMethod { SignFunction, Schur, Newton };
-enum class WarmStart { Off, On };
-enum class RootSign { Stabilizing, AntiStabilizing };
 
 /// Options shared by every registered solver; each uses what applies to it.
 struct RiccatiSolverOptions {

@@ -77,11 +77,9 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     result.diagnostics.error_estimate = 0.0;
     return;
   }
-  r_factor_.compute(p.R);
-  rinv_bt_ = r_factor_.solve(p.B.transpose());
   // Hf = [[-A, S], [Q, A^T]] = -H: d/dtau [X; Y] = Hf [X; Y].
   Hf_.topLeftCorner(n, n) = -p.A;
-  Hf_.topRightCorner(n, n).noalias() = p.B * rinv_bt_;
+  Hf_.topRightCorner(n, n) = coupling_.compute(p.B, p.R);  // S = B R^-1 B^T
   Hf_.bottomLeftCorner(n, n) = p.Q;
   Hf_.bottomRightCorner(n, n) = p.A.transpose();
 

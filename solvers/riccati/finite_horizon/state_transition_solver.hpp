@@ -46,6 +46,7 @@
 #include <Eigen/LU>
 
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/input_coupling.hpp"
 
 namespace qsddre::riccati {
 
@@ -74,8 +75,7 @@ class StateTransitionSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
   DavisonMaki variant_;
   RiccatiSolverOptions options_;
-  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
-  Eigen::Matrix<double, M, N> rinv_bt_;
+  InputCoupling<N, M> coupling_;
   MatH Hf_, Hf_dt_, Phi_;
   Eigen::EigenSolver<MatH> eigen_;
   Eigen::PartialPivLU<MatN> lu_;

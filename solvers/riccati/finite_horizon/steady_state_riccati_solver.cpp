@@ -1,6 +1,8 @@
 // Infinite-horizon baseline (see steady_state_riccati_solver.hpp).
 #include "solvers/riccati/finite_horizon/steady_state_riccati_solver.hpp"
 
+#include "solvers/riccati/finite_horizon/kernel_status.hpp"
+
 namespace qsddre::riccati {
 
 template <int N, int M>
@@ -17,19 +19,15 @@ void SteadyStateRiccatiSolver<N, M>::do_solve(const Problem& p, double /*horizon
     result.diagnostics.closed_loop_spectral_abscissa = last_diagnostics_.closed_loop_spectral_abscissa;
     return;
   }
-  r_factor_.compute(p.R);
-  b_rinv_ = r_factor_.solve(p.B.transpose()).transpose();
-  S_.noalias() = b_rinv_ * p.B.transpose();
-  const CareReport care = tracker_.solve(p, S_);
-  RiccatiDiagnostics& d = result.diagnostics;
-  record_care_report(care, d);
+  const CareReport care = tracker_.solve(p, coupling_.compute(p.B, p.R));  // S = B R^-1 B^T
+  result.diagnostics = to_riccati_diagnostics(care);
   if (!care.ok()) {
-    result.status = care.status;
+    result.status = to_riccati_status(care.status);
     result.message = care.message;
     return;
   }
   result.K = tracker_.root();
-  last_diagnostics_ = d;
+  last_diagnostics_ = result.diagnostics;
 }
 
 template class SteadyStateRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -8,8 +8,9 @@
 
 #include <Eigen/Cholesky>
 
-#include "solvers/riccati/care/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon/care_root_tracker.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/input_coupling.hpp"
 
 namespace qsddre::riccati {
 
@@ -30,9 +31,7 @@ class SteadyStateRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
  private:
   CareRootTracker<N, M> tracker_;
-  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
-  Eigen::Matrix<double, N, M> b_rinv_;
-  MatN S_;
+  InputCoupling<N, M> coupling_;
   RiccatiDiagnostics last_diagnostics_;
 };
 

@@ -1,4 +1,4 @@
-// Bartels–Stewart Lyapunov solver (see lyapunov.hpp).
+// Bartels–Stewart Lyapunov solver (lyapunov_solver.hpp).
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 #include <cmath>
@@ -11,7 +11,19 @@
 
 namespace qsddre::riccati {
 
-namespace {}  // namespace
+std::string_view to_string(LyapunovStatus status) {
+  switch (status) {
+    case LyapunovStatus::Success:
+      return "success";
+    case LyapunovStatus::SchurNotConverged:
+      return "schur-not-converged";
+    case LyapunovStatus::SingularOperator:
+      return "singular-lyapunov-operator";
+    case LyapunovStatus::NonFiniteIntermediate:
+      return "non-finite-intermediate";
+  }
+  return "unknown";
+}
 
 double min_eigenvalue_pair_sum(const Eigen::VectorXd& wr, const Eigen::VectorXd& wi) {
   double smallest = std::numeric_limits<double>::infinity();
@@ -40,7 +52,7 @@ LyapunovReport LyapunovSolver::factorize(const Eigen::Ref<const Matrix>& A) {
   resize(A.rows());
   LyapunovReport report;
   if (!A.allFinite()) {  // LAPACK must not see Inf/NaN
-    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.status = LyapunovStatus::NonFiniteIntermediate;
     report.message = "the Lyapunov matrix is not finite (||A||_F = " + format_number(A.norm()) + ")";
     return report;
   }
@@ -52,7 +64,7 @@ LyapunovReport LyapunovSolver::factorize(const Eigen::Ref<const Matrix>& A) {
   dgees_("V", "N", nullptr, &n, T_.data(), &n, &sdim, wr_.data(), wi_.data(), V_.data(), &n, work_.data(), &lwork,
          bwork_.data(), &info, 1, 1);
   if (info != 0) {
-    report.status = RiccatiStatus::NotConverged;
+    report.status = LyapunovStatus::SchurNotConverged;
     report.message =
         "real Schur decomposition of the Lyapunov matrix failed (dgees info = " + std::to_string(info) + ")";
   }
@@ -68,14 +80,14 @@ LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Ma
   // T Y + Y T^T = scale * (-Ct)
   dtrsyl_("N", "T", &isgn, &n, &n, T_.data(), &n, T_.data(), &n, Y.data(), &n, &report.scale, &info, 1, 1);
   if (info == 1) {
-    report.status = RiccatiStatus::SingularLyapunovOperator;
+    report.status = LyapunovStatus::SingularOperator;
     report.message = "Lyapunov operator is singular: min |lambda_i + lambda_j| of A = " +
                      format_number(min_eigenvalue_pair_sum(wr_, wi_));
     return report;
   }
   if (report.scale != 1.0) Y /= report.scale;
   if (report.scale < 1.0 || !Y.allFinite()) {
-    report.status = RiccatiStatus::SingularLyapunovOperator;
+    report.status = LyapunovStatus::SingularOperator;
     report.message = "Lyapunov solution overflows: dtrsyl scale = " + format_number(report.scale) +
                      ", min |lambda_i + lambda_j| of A = " + format_number(min_eigenvalue_pair_sum(wr_, wi_));
   }
@@ -85,7 +97,7 @@ LyapunovReport LyapunovSolver::solve_schur_coordinates(const Eigen::Ref<const Ma
 LyapunovReport LyapunovSolver::solve_factored(const Eigen::Ref<const Matrix>& C, Eigen::Ref<Matrix> X) {
   if (!C.allFinite()) {
     LyapunovReport report;
-    report.status = RiccatiStatus::NonFiniteIntermediate;
+    report.status = LyapunovStatus::NonFiniteIntermediate;
     report.message = "the Lyapunov right-hand side is not finite (||C||_F = " + format_number(C.norm()) + ")";
     return report;
   }

@@ -8,18 +8,27 @@
 // sides (or later reuse of V and T by the caller) cost only the triangular solve.
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
-
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include <string_view>
 
 namespace qsddre::riccati {
 
+enum class LyapunovStatus {
+  Success,
+  SchurNotConverged,      ///< dgees could not compute the real Schur form of A
+  SingularOperator,       ///< lambda_i + lambda_j ~ 0: no unique solution, or it overflows
+  NonFiniteIntermediate,  ///< A or C (formed by the caller from finite input) is not finite
+};
+
+[[nodiscard]] std::string_view to_string(LyapunovStatus status);
+
 struct LyapunovReport {
-  RiccatiStatus status = RiccatiStatus::Success;
+  LyapunovStatus status = LyapunovStatus::Success;
   std::string message;  ///< empty on success
   double scale = 1.0;   ///< dtrsyl's overflow guard (1 unless X would overflow)
   double relative_residual = std::numeric_limits<double>::quiet_NaN();  ///< only if requested
-  [[nodiscard]] bool ok() const { return status == RiccatiStatus::Success; }
+  [[nodiscard]] bool ok() const { return status == LyapunovStatus::Success; }
 };
 
 enum class ResidualCheck { Skip, Compute };

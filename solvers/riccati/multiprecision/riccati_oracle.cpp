@@ -86,7 +86,7 @@ StabilisingRoot stabilising_root(const Eigen::MatrixXd& A, const Eigen::MatrixXd
   Eigen::MatrixXd X0 = Eigen::MatrixXd::Zero(n, n);
   CareSolver care(n);
   const CareReport report = care.solve_schur(A, S, Q, CareOptions{}, X0);
-  if (!(report.ok() || report.status == RiccatiStatus::InaccurateResult) || !X0.allFinite() ||
+  if (!(report.ok() || report.status == CareStatus::InaccurateResult) || !X0.allFinite() ||
       !(spectral_abscissa(A - S * X0) < 0.0)) {
     root.message = "no stabilising start for Newton-Kleinman (double CARE: " + std::string(to_string(report.status)) +
                    (report.message.empty() ? "" : ", " + report.message) + ")";

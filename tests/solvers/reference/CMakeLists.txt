@@ -1,1 +1,1 @@
-qsddre_add_test(test_reference_solution SOURCES test_reference_solution.cpp LIBS qsddre::solvers)
+qsddre_add_test(test_reference_solution SOURCES test_reference_solution.cpp LIBS qsddre_test_support)

@@ -10,6 +10,7 @@
 
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
 #include "tests/common/eigen_matchers.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace qr = qsddre::riccati;
 using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
@@ -39,39 +40,14 @@ LongMatrix rk4_long_double(const qr::DynamicProblem& p, double horizon_s, long s
   return K;
 }
 
+// The quadrotor subsystems as the controller builds them (tests/support).
 qr::DynamicProblem translation_problem() {
-  // Paper Section 6 translation subsystem (hover form) with Section 7.1 weights.
-  const double drag_over_mass = 0.25 / 0.468;
-  qr::DynamicProblem p;
-  p.A = Eigen::MatrixXd::Zero(6, 6);
-  p.A.topRightCorner(3, 3).setIdentity();
-  p.A.bottomRightCorner(3, 3) = -drag_over_mass * Eigen::Matrix3d::Identity();
-  p.B = Eigen::MatrixXd::Zero(6, 3);
-  p.B.bottomRows(3).setIdentity();
-  p.Q = Eigen::VectorXd((Eigen::VectorXd(6) << 0.1, 0.1, 0.1, 0.2, 0.2, 0.2).finished()).asDiagonal();
-  p.R = Eigen::MatrixXd::Identity(3, 3);
-  p.F = 100.0 * p.Q;
-  return p;
+  return qsddre::testing::to_dynamic(qsddre::testing::translation_problem());
 }
 
-qr::DynamicProblem orientation_problem() {
-  // Paper Section 6 orientation subsystem at a tilted, spinning attitude.
-  const Eigen::Vector4d q = Eigen::Vector4d(0.9, 0.3, -0.2, 0.25).normalized();
-  const Eigen::Vector3d w(0.4, -0.3, 0.8), J(4.856e-3, 4.856e-3, 8.801e-3);
-  Eigen::Matrix3d qv_matrix;  // rows/cols 2..4 of Q(q), Eq. (3)
-  qv_matrix << q(0), -q(3), q(2), q(3), q(0), -q(1), -q(2), q(1), q(0);
-  Eigen::Matrix3d w_cross;
-  w_cross << 0, -w(2), w(1), w(2), 0, -w(0), -w(1), w(0), 0;
-  qr::DynamicProblem p;
-  p.A = Eigen::MatrixXd::Zero(6, 6);
-  p.A.topRightCorner(3, 3) = qv_matrix;
-  p.A.bottomRightCorner(3, 3) = -(J.cwiseInverse().asDiagonal() * w_cross);
-  p.B = Eigen::MatrixXd::Zero(6, 3);
-  p.B.bottomRows(3) = J.cwiseInverse().asDiagonal();
-  p.Q = Eigen::VectorXd((Eigen::VectorXd(6) << 2, 2, 2, 0, 0, 0).finished()).asDiagonal();
-  p.R = Eigen::MatrixXd::Identity(3, 3);
-  p.F = 10.0 * p.Q;
-  return p;
+qr::DynamicProblem orientation_problem() {  // at a tilted, spinning attitude
+  return qsddre::testing::to_dynamic(qsddre::testing::orientation_problem(
+      Eigen::Vector4d(0.9, 0.3, -0.2, 0.25).normalized(), Eigen::Vector3d(0.4, -0.3, 0.8)));
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 # Riccati building blocks (CARE, Lyapunov, exponential) and the suite every
 # registered finite-horizon solver inherits.
-qsddre_add_test(test_riccati_care SOURCES test_care.cpp test_care_decoupling.cpp test_lyapunov_expm.cpp test_small_inverse.cpp test_small_least_squares.cpp LIBS qsddre::solvers)
-qsddre_add_test(test_matrix_exponential SOURCES test_matrix_exponential.cpp LIBS qsddre::solvers)
-qsddre_add_test(test_riccati_solvers SOURCES test_finite_horizon_suite.cpp test_closed_form.cpp LIBS qsddre::solvers)
+qsddre_add_test(test_riccati_care SOURCES test_care.cpp test_care_decoupling.cpp test_lyapunov_expm.cpp test_small_inverse.cpp test_small_least_squares.cpp LIBS qsddre_test_support)
+qsddre_add_test(test_matrix_exponential SOURCES test_matrix_exponential.cpp LIBS qsddre_test_support)
+qsddre_add_test(test_riccati_solvers SOURCES test_finite_horizon_suite.cpp test_closed_form.cpp test_kernel_status.cpp LIBS qsddre_test_support)
 
 # SLICOT is a test-only dependency (Fortran static library).
 find_library(QSDDRE_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
 qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp test_care_driver.cpp
-  LIBS qsddre::solvers ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
+  LIBS qsddre_test_support ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)

@@ -16,7 +16,7 @@
 #include "solvers/riccati/care/sign_function_care.hpp"
 #include "tests/common/carex_cases.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ using Eigen::MatrixXd;
 using qsddre::riccati::Balancing;
 using qsddre::riccati::CareOptions;
 using qsddre::riccati::CareSolver;
-using qsddre::riccati::RiccatiStatus;
+using qsddre::riccati::CareStatus;
 using qsddre::riccati::RootSign;
 using qsddre::testing::carex18_heat_flow;
 using qsddre::testing::carex20_rotating_axle;
@@ -92,7 +92,7 @@ TEST(Care, NewtonRefinementRescuesTheSchurRootOfCarex18) {
   unrefined.max_refinement_steps = 0;
   MatrixXd X_schur(100, 100), X(100, 100);
   const auto refused = care.solve_schur(c.A, S, c.Q, unrefined, X_schur);
-  ASSERT_EQ(refused.status, RiccatiStatus::InaccurateResult) << refused.message;
+  ASSERT_EQ(refused.status, CareStatus::InaccurateResult) << refused.message;
   EXPECT_GT(refused.relative_residual, 1e-8);
   const auto report = care.solve_schur(c.A, S, c.Q, {}, X);
   ASSERT_TRUE(report.ok()) << report.message;
@@ -108,7 +108,7 @@ TEST(Care, NewtonRefinementRescuesTheSchurRootOfCarex18) {
   CareOptions impossible;
   impossible.max_relative_residual = 0.0;
   const auto still_refused = care.solve_schur(c.A, S, c.Q, impossible, X);
-  EXPECT_EQ(still_refused.status, RiccatiStatus::InaccurateResult);
+  EXPECT_EQ(still_refused.status, CareStatus::InaccurateResult);
   EXPECT_NE(still_refused.message.find("Newton refinement steps"), std::string::npos) << still_refused.message;
 }
 
@@ -170,7 +170,7 @@ TEST(Care, ImaginaryAxisHamiltonianIsReportedWithTheEigenvalue) {
   CareSolver care;
   MatrixXd X(2, 2);
   const auto report = care.solve_schur(A, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2), {}, X);
-  EXPECT_EQ(report.status, RiccatiStatus::HamiltonianImaginaryAxis);
+  EXPECT_EQ(report.status, CareStatus::HamiltonianImaginaryAxis);
   EXPECT_NE(report.message.find("Hamiltonian eigenvalue"), std::string::npos) << report.message;
   EXPECT_NE(report.message.find("imaginary axis"), std::string::npos) << report.message;
   // With Q = I the axis eigenvalues are defective and computed ~sqrt(eps) off the
@@ -185,13 +185,13 @@ TEST(Care, UnstabilisableModeGivesNoStabilizingSolution) {
   CareSolver care;
   MatrixXd X(1, 1);
   const auto report = care.solve_schur(mat(1, 1, {1}), mat(1, 1, {0}), mat(1, 1, {0}), {}, X);
-  EXPECT_EQ(report.status, RiccatiStatus::NoStabilizingSolution);
+  EXPECT_EQ(report.status, CareStatus::NoStabilizingSolution);
   EXPECT_NE(report.message.find("rcond(U11) = 0"), std::string::npos) << report.message;
   // Mirror image for the anti-stabilising root: x' = -x.
   CareOptions anti;
   anti.root = RootSign::AntiStabilizing;
   const auto mirrored = care.solve_schur(mat(1, 1, {-1}), mat(1, 1, {0}), mat(1, 1, {0}), anti, X);
-  EXPECT_EQ(mirrored.status, RiccatiStatus::NoStabilizingSolution);
+  EXPECT_EQ(mirrored.status, CareStatus::NoStabilizingSolution);
   EXPECT_NE(mirrored.message.find("anti-stable invariant subspace"), std::string::npos) << mirrored.message;
 }
 
@@ -203,7 +203,7 @@ TEST(Care, InaccurateResultWhenResidualExceedsThreshold) {
   strict.max_relative_residual = 0.0;  // no computed root has a residual of exactly 0 here
   MatrixXd X(6, 6);
   const auto report = care.solve_schur(p.A, S, p.Q, strict, X);
-  EXPECT_EQ(report.status, RiccatiStatus::InaccurateResult);
+  EXPECT_EQ(report.status, CareStatus::InaccurateResult);
   EXPECT_NE(report.message.find("CARE relative residual"), std::string::npos) << report.message;
 }
 
@@ -362,7 +362,7 @@ TEST(CareSign, ImaginaryAxisEigenvaluesAreAFailureNotARoot) {
   EXPECT_FALSE(report.message.empty());
   // x' = 0 with no input: eigenvalue 0, Z singular at the first step.
   const auto zero = sign.solve(MatrixXd::Zero(1, 1), MatrixXd::Zero(1, 1), MatrixXd::Zero(1, 1), CareOptions{});
-  EXPECT_EQ(zero.status, RiccatiStatus::HamiltonianImaginaryAxis);
+  EXPECT_EQ(zero.status, CareStatus::HamiltonianImaginaryAxis);
   EXPECT_NE(zero.message.find("singular"), std::string::npos) << zero.message;
 }
 

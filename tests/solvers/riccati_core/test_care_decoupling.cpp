@@ -17,8 +17,8 @@ namespace {
 using Eigen::MatrixXd;
 using qsddre::riccati::CareOptions;
 using qsddre::riccati::CareSolver;
+using qsddre::riccati::CareStatus;
 using qsddre::riccati::Decoupling;
-using qsddre::riccati::RiccatiStatus;
 
 TEST(Care, DecoupledGroupsAreTheConnectedComponentsOfTheCouplingGraph) {
   // 300 random sparse coupling graphs on 12 states, each edge i - j placed in
@@ -98,7 +98,7 @@ TEST(Care, FailureInOneDecoupledGroupNamesTheGroupAndItsStates) {
   CareSolver care;
   MatrixXd X = MatrixXd::Constant(3, 3, 7.0);
   const auto report = care.solve_schur(A, S, Q, {}, X);
-  EXPECT_EQ(report.status, RiccatiStatus::NoStabilizingSolution);
+  EXPECT_EQ(report.status, CareStatus::NoStabilizingSolution);
   EXPECT_EQ(report.decoupled_groups, 2);
   EXPECT_NE(report.message.find("decoupled group 2 of 2 (states 1): basis U11"), std::string::npos) << report.message;
   EXPECT_MATRIX_NEAR(X, MatrixXd::Constant(3, 3, 7.0), 0.0);

@@ -15,7 +15,7 @@
 #include "solvers/riccati/care/extended_pencil_care.hpp"
 #include "tests/common/carex_evaluation.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 

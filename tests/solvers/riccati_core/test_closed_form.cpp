@@ -9,7 +9,7 @@
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 

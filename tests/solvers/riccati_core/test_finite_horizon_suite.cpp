@@ -12,7 +12,7 @@
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 
@@ -26,9 +26,8 @@ namespace rc = qsddre::riccati;
 // apply to them; they get the steady-state checks instead.
 const std::set<std::string> kInfiniteHorizonBaselines = {"steady-state"};
 // Solvers whose exponentials grow with the horizon (docs/architecture.md,
-// section 4): past
-// some horizon they may fail, but only with a breakdown status, never with a
-// wrong number; up to 1 s they must succeed.
+// section 4): past some horizon they may fail, but only with a breakdown
+// status, never with a wrong number; up to 1 s they must succeed.
 const std::set<std::string> kLongHorizonBreakdown = {"lyapunov-positive", "state-transition"};
 
 bool is_baseline(const std::string& name) {

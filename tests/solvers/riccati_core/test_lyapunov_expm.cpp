@@ -9,14 +9,15 @@
 #include "solvers/riccati/exponential/matrix_exponential.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 
 using Eigen::MatrixXd;
+using qsddre::riccati::ExponentialStatus;
 using qsddre::riccati::LyapunovSolver;
+using qsddre::riccati::LyapunovStatus;
 using qsddre::riccati::ResidualCheck;
-using qsddre::riccati::RiccatiStatus;
 
 // Test oracle only: vec(A X + X A^T) = (I (x) A + A (x) I) vec(X), O(n^6).
 MatrixXd kronecker_lyapunov(const MatrixXd& A, const MatrixXd& C) {
@@ -67,12 +68,12 @@ TEST(Lyapunov, NonFiniteMatrixIsReportedNotPassedToLapack) {
   MatrixXd A = -MatrixXd::Identity(2, 2);
   A(0, 1) = std::numeric_limits<double>::infinity();
   auto report = lyapunov.solve(A, MatrixXd::Identity(2, 2), X);
-  EXPECT_EQ(report.status, RiccatiStatus::NonFiniteIntermediate);
+  EXPECT_EQ(report.status, LyapunovStatus::NonFiniteIntermediate);
   EXPECT_NE(report.message.find("Lyapunov matrix is not finite"), std::string::npos) << report.message;
   MatrixXd C = MatrixXd::Identity(2, 2);
   C(1, 1) = std::numeric_limits<double>::quiet_NaN();
   report = lyapunov.solve(-MatrixXd::Identity(2, 2), C, X);
-  EXPECT_EQ(report.status, RiccatiStatus::NonFiniteIntermediate);
+  EXPECT_EQ(report.status, LyapunovStatus::NonFiniteIntermediate);
   EXPECT_NE(report.message.find("right-hand side is not finite"), std::string::npos) << report.message;
 }
 
@@ -82,7 +83,7 @@ TEST(Lyapunov, SingularOperatorIsReported) {
   LyapunovSolver lyapunov;
   MatrixXd X(2, 2);
   const auto report = lyapunov.solve(A, MatrixXd::Identity(2, 2), X);
-  EXPECT_EQ(report.status, RiccatiStatus::SingularLyapunovOperator);
+  EXPECT_EQ(report.status, LyapunovStatus::SingularOperator);
   EXPECT_NE(report.message.find("min |lambda_i + lambda_j| of A = 0"), std::string::npos) << report.message;
 }
 
@@ -105,11 +106,11 @@ TEST(MatrixExponential, OverflowIsReported) {
   Eigen::Matrix<double, 6, 6> D = Eigen::Matrix<double, 6, 6>::Identity();
   Eigen::Matrix<double, 6, 6> E;
   const auto report = qsddre::riccati::matrix_exponential<6>(D, 800.0, E);  // e^800 > DBL_MAX
-  EXPECT_EQ(report.status, RiccatiStatus::ExponentialOverflow);
+  EXPECT_EQ(report.status, ExponentialStatus::Overflow);
   EXPECT_NE(report.message.find("t = 800 s"), std::string::npos) << report.message;
   // Finite but past the default limit sqrt(DBL_MAX) ~ 1.3e154 (e^400 ~ 5e173)
   const auto large = qsddre::riccati::matrix_exponential<6>(D, 400.0, E);
-  EXPECT_EQ(large.status, RiccatiStatus::ExponentialOverflow);
+  EXPECT_EQ(large.status, ExponentialStatus::Overflow);
   EXPECT_NE(large.message.find("limit"), std::string::npos) << large.message;
 }
 

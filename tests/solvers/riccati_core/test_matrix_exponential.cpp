@@ -21,13 +21,13 @@
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/exponential/matrix_exponential.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 
 using Eigen::MatrixXd;
+using qsddre::riccati::ExponentialStatus;
 using qsddre::riccati::matrix_exponential;
-using qsddre::riccati::RiccatiStatus;
 using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
 constexpr double kUnitRoundoff = 0x1p-53;
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
@@ -248,15 +248,15 @@ TEST(MatrixExponentialFixedSize, OverflowAndNonFiniteInputAreReported) {
   Square<12> E;
   // ||A t||_1 = 1e300: ~1000 squarings, the result overflows to Inf/NaN.
   auto report = matrix_exponential<12>(A, 1e300, E);
-  EXPECT_EQ(report.status, RiccatiStatus::ExponentialOverflow);
+  EXPECT_EQ(report.status, ExponentialStatus::Overflow);
   EXPECT_NE(report.message.find("t = 1e+300 s"), std::string::npos) << report.message;
   // exp(400 I) = e^400 I ~ 5e173 I: finite, but past the default limit sqrt(DBL_MAX).
   report = matrix_exponential<12>(Square<12>::Identity(), 400.0, E);
-  EXPECT_EQ(report.status, RiccatiStatus::ExponentialOverflow);
+  EXPECT_EQ(report.status, ExponentialStatus::Overflow);
   EXPECT_NE(report.message.find("limit 1.34078e+154"), std::string::npos) << report.message;
   A(3, 4) = std::numeric_limits<double>::quiet_NaN();
   report = matrix_exponential<12>(A, 1.0, E);
-  EXPECT_EQ(report.status, RiccatiStatus::ExponentialOverflow);
+  EXPECT_EQ(report.status, ExponentialStatus::Overflow);
   EXPECT_NE(report.message.find("||M t||_F = nan"), std::string::npos) << report.message;
   EXPECT_EQ(report.pade_degree, 0);
   // Within the limit nothing is reported: e^300 ~ 2e130 < sqrt(DBL_MAX).

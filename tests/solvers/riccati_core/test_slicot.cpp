@@ -10,8 +10,8 @@
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
 #include "tests/common/slicot.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace {
 

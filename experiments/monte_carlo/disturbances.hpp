@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "experiments/campaign/random.hpp"
+#include "experiments/monte_carlo/random.hpp"
 #include "models/control/controller.hpp"
 #include "models/quadrotor/plant.hpp"
 

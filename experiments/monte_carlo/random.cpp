@@ -1,4 +1,4 @@
-#include "experiments/campaign/random.hpp"
+#include "experiments/monte_carlo/random.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/campaign_run.hpp"
 #include "experiments/core/experiment_cli.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/campaign_run.hpp"
 
 namespace qsddre::experiments {
 
 /// Sorts records by (case, controller order of the campaign); throws
-/// ScenarioError for a controller label the campaign does not fly or a
+/// InputError for a controller label the campaign does not fly or a
 /// duplicated (case, controller).
 void sort_records(const Campaign& campaign, std::vector<RunRecord>& records);
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <string_view>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/disturbances.hpp"
 #include "experiments/core/flight.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/disturbances.hpp"
 
 namespace qsddre::experiments {
 

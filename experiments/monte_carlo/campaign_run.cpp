@@ -1,4 +1,4 @@
-#include "experiments/campaign/campaign_run.hpp"
+#include "experiments/monte_carlo/campaign_run.hpp"
 
 #include <algorithm>
 #include <cmath>

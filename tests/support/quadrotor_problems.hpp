@@ -1,65 +1,34 @@
 #pragma once
 // Frozen Riccati problems for tests and benchmarks: the quadrotor's
-// translation and orientation subsystems (paper Section 6, weights of Section
-// 7.1), a smooth attitude trajectory for warm-start runs, and random
-// stabilisable systems. Built here from the paper's numbers so that solvers/
-// tests never depend on models/.
-//
-// Choices (documented once, here):
-// - Translation: hover assumption R(q) = I in A_t, u_t is an acceleration
-//   (B_t = [0; I], papers/nekoo2022/choices.md), D = 0.25 I kg/s, m = 0.468 kg.
-// - Orientation: the attitude block of A_o is Qv(q) = 1/2 (q0 I + [qv x]),
-//   i.e. rows/cols 2..4 of the quaternion product matrix Q(q) of Eq. (3)
-//   WITH the 1/2 of Eq. (4), so that A_o x reproduces d(qv)/dt. The rate block
-//   "-J^-1 [v2 x I]" is read as -J^-1 [w x] J, so that A_o x reproduces
-//   -J^-1 (w x J w) of Eq. (9).
+// translation and orientation subsystems as the SDDRE controller builds them
+// (the SDC factorisation of models/quadrotor/sdc_factorisation.hpp with the
+// product's default options, the plant and the Section 7.1 weights of
+// experiments/scenarios/regulation.json, the scenario the controller flies),
+// a smooth attitude trajectory for warm-start runs, and random stabilisable
+// systems. Nothing here restates the paper's numbers: a change to the model
+// or the scenario changes the problems the solver tests and benchmarks solve.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <random>
 
+#include "experiments/core/scenario.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
 namespace qsddre::testing {
 
-inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
+/// experiments/scenarios/regulation.json (Section 7.1), loaded once.
+const experiments::Scenario& regulation_scenario();
 
-inline riccati::SubsystemProblem translation_problem() {
-  constexpr double mass_kg = 0.468;
-  constexpr double drag_kg_per_s = 0.25;
-  riccati::SubsystemProblem p;
-  p.A.setZero();
-  p.A.topRightCorner<3, 3>().setIdentity();
-  p.A.bottomRightCorner<3, 3>() = -(drag_kg_per_s / mass_kg) * Eigen::Matrix3d::Identity();
-  p.B.setZero();
-  p.B.bottomRows<3>().setIdentity();
-  p.Q = Eigen::Matrix<double, 6, 1>(0.1, 0.1, 0.1, 0.2, 0.2, 0.2).asDiagonal();
-  p.R.setIdentity();
-  p.F = 100.0 * p.Q;
-  return p;
-}
+/// The translation subsystem at hover (level, at rest): A_t, B_t of Section 6
+/// and the scenario's Q_t, R_t, F_t.
+riccati::SubsystemProblem translation_problem();
 
-/// q = [q0, q1, q2, q3] (unit, scalar first), rate_rad_s body rates.
-inline riccati::SubsystemProblem orientation_problem(const Eigen::Vector4d& q, const Eigen::Vector3d& rate_rad_s) {
-  const Eigen::Vector3d inertia_kg_m2(4.856e-3, 4.856e-3, 8.801e-3);
-  const Eigen::Matrix3d J = inertia_kg_m2.asDiagonal();
-  const Eigen::Matrix3d J_inv = inertia_kg_m2.cwiseInverse().asDiagonal();
-  riccati::SubsystemProblem p;
-  p.A.setZero();
-  p.A.topRightCorner<3, 3>() = 0.5 * (q(0) * Eigen::Matrix3d::Identity() + cross_matrix(q.tail<3>()));
-  p.A.bottomRightCorner<3, 3>() = -J_inv * cross_matrix(rate_rad_s) * J;
-  p.B.setZero();
-  p.B.bottomRows<3>() = J_inv;
-  p.Q = Eigen::Matrix<double, 6, 1>(2, 2, 2, 0, 0, 0).asDiagonal();
-  p.R.setIdentity();
-  p.F = 10.0 * p.Q;
-  return p;
-}
+/// The orientation subsystem at attitude q = [q0, q1, q2, q3] (unit, scalar
+/// first) and body rates rate_rad_s: A_o, B_o of Section 6 (default options:
+/// the paper's rate factor, the gyroscopic rate block) and Q_o, R_o, F_o.
+riccati::SubsystemProblem orientation_problem(const Eigen::Vector4d& q, const Eigen::Vector3d& rate_rad_s);
 
 /// A smooth attitude manoeuvre: rotation by angle(t) about a slowly turning
 /// axis, with smooth body rates; sampled at 1 kHz it gives a different,

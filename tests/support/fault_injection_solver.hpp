@@ -2,6 +2,7 @@
 // `FaultInjectionSolver`: a finite-horizon Riccati solver that wraps another
 // and turns chosen calls into failures, to test what a controller does when
 // its solver fails mid-flight (tests/experiments/test_fault_injection.cpp).
+// Test support: compiled into the tests that use it, not into the library.
 //
 // Calls are counted from 0 since construction or the last reset() (the
 // SDDRE controller resets its solvers at the start of every run and calls

@@ -1,4 +1,4 @@
-#include "solvers/riccati/fault_injection_solver.hpp"
+#include "tests/support/fault_injection_solver.hpp"
 
 #include <algorithm>
 #include <limits>

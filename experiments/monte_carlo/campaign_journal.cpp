@@ -1,4 +1,4 @@
-#include "experiments/campaign/campaign_journal.hpp"
+#include "experiments/monte_carlo/campaign_journal.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -16,7 +16,7 @@ struct ReadBack {
 
 ReadBack read_back(const std::filesystem::path& path, bool tolerate_truncation) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError("runs file " + path.string() + ": cannot be read");
+  if (!in) throw InputError("runs file " + path.string() + ": cannot be read");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
@@ -26,23 +26,23 @@ ReadBack read_back(const std::filesystem::path& path, bool tolerate_truncation) 
     const std::size_t end = text.find('\n', start);
     if (end == std::string::npos) {  // no newline: the writer died mid-line
       if (!tolerate_truncation)
-        throw ScenarioError("runs file " + path.string() + ": line " + std::to_string(line) + " is truncated");
+        throw InputError("runs file " + path.string() + ": line " + std::to_string(line) + " is truncated");
       out.truncated = true;
       break;
     }
     const std::string_view content(text.data() + start, end - start);
     if (line == 1) {
       if (content != run_csv_header())
-        throw ScenarioError("runs file " + path.string() + ": line 1 is not the runs.csv header \"" + run_csv_header() +
-                            "\"");
+        throw InputError("runs file " + path.string() + ": line 1 is not the runs.csv header \"" + run_csv_header() +
+                         "\"");
     } else if (auto record = parse_run(content)) {
       out.records.push_back(std::move(*record));
     } else {
-      throw ScenarioError("runs file " + path.string() + ": line " + std::to_string(line) + " is not a run record");
+      throw InputError("runs file " + path.string() + ": line " + std::to_string(line) + " is not a run record");
     }
     start = end + 1;
   }
-  if (text.empty() && !tolerate_truncation) throw ScenarioError("runs file " + path.string() + ": empty");
+  if (text.empty() && !tolerate_truncation) throw InputError("runs file " + path.string() + ": empty");
   return out;
 }
 

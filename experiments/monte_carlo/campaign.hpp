@@ -3,7 +3,7 @@
 // what varies from run to run, read from a JSON file
 // (experiments/campaigns/standard.json is the documented default; format in
 // experiments/campaigns/README.md). parse_campaign() validates every key
-// before any work starts and throws ScenarioError naming the JSON path of
+// before any work starts and throws InputError naming the JSON path of
 // the offending key (missing, wrong type, non-finite, out of range, unknown
 // key or name).
 //
@@ -98,7 +98,7 @@ struct CampaignOverrides {
   double tf_s = 0.0;   ///< 0 = the scenario's
   /// Labels to fly ("sddre/<solver>", "sddre" = every sddre_solvers entry,
   /// "sdre", "pd", "smc"), in this order; empty = the file's list. Unknown
-  /// names are a ScenarioError naming --controller.
+  /// names are an InputError naming --controller.
   std::vector<std::string> controllers;
 };
 

@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "experiments/campaign/campaign_run.hpp"
+#include "experiments/monte_carlo/campaign_run.hpp"
 
 namespace qsddre::experiments {
 
 class RunJournal {
  public:
   /// Fresh: creates (truncates) path with the header. Resume: reads it (a
-  /// missing file is an empty journal). Throws ScenarioError for a file of
+  /// missing file is an empty journal). Throws InputError for a file of
   /// another format (header or a complete line not a run record), naming the
   /// line; std::runtime_error when the file cannot be written.
   RunJournal(std::filesystem::path path, bool resume);

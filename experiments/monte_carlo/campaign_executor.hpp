@@ -19,8 +19,8 @@
 #include <iosfwd>
 #include <vector>
 
-#include "experiments/campaign/campaign.hpp"
-#include "experiments/campaign/campaign_journal.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
+#include "experiments/monte_carlo/campaign_journal.hpp"
 
 namespace qsddre::experiments {
 

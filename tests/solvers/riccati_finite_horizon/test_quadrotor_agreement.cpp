@@ -8,7 +8,7 @@
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
 #include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
 #include "tests/common/eigen_matchers.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace qsddre::riccati {
 namespace {

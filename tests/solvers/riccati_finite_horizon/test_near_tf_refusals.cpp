@@ -10,7 +10,7 @@
 
 #include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
-#include "tests/common/quadrotor_problems.hpp"
+#include "tests/support/quadrotor_problems.hpp"
 
 namespace qsddre::riccati {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/campaign/campaign_executor.hpp"
+#include "experiments/monte_carlo/campaign_executor.hpp"
 
 #include <algorithm>
 #include <atomic>

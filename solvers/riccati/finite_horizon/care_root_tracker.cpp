@@ -1,5 +1,5 @@
 // Steady-state root with warm start and reuse (see care_root_tracker.hpp).
-#include "solvers/riccati/care/care_root_tracker.hpp"
+#include "solvers/riccati/finite_horizon/care_root_tracker.hpp"
 
 namespace qsddre::riccati {
 
@@ -72,16 +72,6 @@ CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   last_R_ = p.R;
   have_root_ = true;
   return report;
-}
-
-void record_care_report(const CareReport& care, RiccatiDiagnostics& diagnostics) {
-  diagnostics.relative_residual = care.relative_residual;
-  diagnostics.care_relative_residual = care.relative_residual;
-  diagnostics.rcond_u11 = care.rcond_u11;
-  diagnostics.closed_loop_spectral_abscissa = care.closed_loop_spectral_abscissa;
-  diagnostics.iterations = care.iterations;
-  diagnostics.warm_started = care.warm_started;
-  diagnostics.fell_back = care.fell_back;
 }
 
 template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;

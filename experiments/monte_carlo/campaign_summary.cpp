@@ -1,4 +1,4 @@
-#include "experiments/campaign/campaign_summary.hpp"
+#include "experiments/monte_carlo/campaign_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,15 +69,15 @@ void sort_records(const Campaign& campaign, std::vector<RunRecord>& records) {
   for (std::size_t i = 0; i < campaign.controllers.size(); ++i) order[campaign.controllers[i].label] = i;
   for (const auto& r : records)
     if (order.count(r.controller) == 0)
-      throw ScenarioError("run of case " + std::to_string(r.case_index) + ": controller \"" + r.controller +
-                          "\" is not flown by campaign " + campaign.name);
+      throw InputError("run of case " + std::to_string(r.case_index) + ": controller \"" + r.controller +
+                       "\" is not flown by campaign " + campaign.name);
   std::sort(records.begin(), records.end(), [&](const RunRecord& a, const RunRecord& b) {
     return a.case_index != b.case_index ? a.case_index < b.case_index : order[a.controller] < order[b.controller];
   });
   for (std::size_t i = 1; i < records.size(); ++i)
     if (records[i].case_index == records[i - 1].case_index && records[i].controller == records[i - 1].controller)
-      throw ScenarioError("case " + std::to_string(records[i].case_index) + " with controller " +
-                          records[i].controller + " appears twice");
+      throw InputError("case " + std::to_string(records[i].case_index) + " with controller " + records[i].controller +
+                       " appears twice");
 }
 
 std::string runs_csv(const std::vector<RunRecord>& sorted) {

@@ -62,12 +62,6 @@ class CareRootTracker {
   Eigen::Matrix<double, M, M> last_R_;
 };
 
-/// What a CARE solve tells a finite-horizon solver's diagnostics: the CARE
-/// residual (also the result's residual), rcond(U11), the closed-loop
-/// spectral abscissa, iterations, warm start and fall-back. Other fields are
-/// left as they are.
-void record_care_report(const CareReport& care, RiccatiDiagnostics& diagnostics);
-
 extern template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class CareRootTracker<6, 3>;
 

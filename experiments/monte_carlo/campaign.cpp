@@ -1,4 +1,4 @@
-#include "experiments/campaign/campaign.hpp"
+#include "experiments/monte_carlo/campaign.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -21,9 +21,9 @@ using nlohmann::json;
 
 std::string read_text(const std::filesystem::path& path, std::string_view what) {
   if (std::filesystem::is_directory(path))
-    throw ScenarioError(std::string(what) + " " + path.string() + ": is a directory");
+    throw InputError(std::string(what) + " " + path.string() + ": is a directory");
   std::ifstream in(path);
-  if (!in) throw ScenarioError(std::string(what) + " " + path.string() + ": cannot be read");
+  if (!in) throw InputError(std::string(what) + " " + path.string() + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -117,8 +117,7 @@ void select_controllers(json& root, const std::vector<std::string>& labels) {
   json sddre_solvers = json::array();
   bool all_sddre_solvers = false;
   for (auto label = labels.begin(); label != labels.end(); ++label)
-    if (std::find(labels.begin(), label, *label) != label)
-      throw ScenarioError("--controller " + *label + ": given twice");
+    if (std::find(labels.begin(), label, *label) != label) throw InputError("--controller " + *label + ": given twice");
   for (const auto& label : labels) {
     const bool sddre = label == "sddre" || label.rfind("sddre/", 0) == 0;
     if (sddre && std::find(names.begin(), names.end(), "sddre") == names.end()) names.push_back("sddre");
@@ -127,12 +126,12 @@ void select_controllers(json& root, const std::vector<std::string>& labels) {
     } else if (sddre) {
       const std::string solver = label.substr(6);
       if (!solvers.contains(solver))
-        throw ScenarioError("--controller " + label + ": unknown riccati solver \"" + solver +
-                            "\"; valid choices: " + solvers.joined_names());
+        throw InputError("--controller " + label + ": unknown riccati solver \"" + solver +
+                         "\"; valid choices: " + solvers.joined_names());
       sddre_solvers.push_back(solver);
     } else if (!controllers.contains(label)) {
-      throw ScenarioError("--controller: unknown controller \"" + label + "\"; valid choices: " +
-                          controllers.joined_names() + " (sddre as sddre/<solver> for one solver)");
+      throw InputError("--controller: unknown controller \"" + label + "\"; valid choices: " +
+                       controllers.joined_names() + " (sddre as sddre/<solver> for one solver)");
     } else {
       names.push_back(label);
     }

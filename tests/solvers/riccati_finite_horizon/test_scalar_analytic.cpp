@@ -7,7 +7,7 @@
 #include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
 #include "solvers/riccati/finite_horizon/riccati_ode.hpp"
 #include "solvers/riccati/finite_horizon/state_transition_solver.hpp"
-#include "tests/solvers/riccati_integration/scalar_dre.hpp"
+#include "tests/solvers/riccati_finite_horizon/scalar_dre.hpp"
 
 namespace qsddre::riccati {
 namespace {

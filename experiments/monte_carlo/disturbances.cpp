@@ -1,4 +1,4 @@
-#include "experiments/campaign/disturbances.hpp"
+#include "experiments/monte_carlo/disturbances.hpp"
 
 #include <cmath>
 #include <numbers>

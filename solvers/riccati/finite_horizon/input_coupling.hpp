@@ -1,0 +1,34 @@
+#pragma once
+// S = B R^-1 B^T, the quadratic coefficient of the Riccati equations
+// (Eqs. 15-16), formed once per problem by every finite-horizon solver from
+// the Cholesky factor of R (R > 0 is checked by solve() before do_solve()).
+// Owns its workspace: no allocation at fixed size.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "solvers/riccati/dense/small_product.hpp"
+
+namespace qsddre::riccati {
+
+template <int N, int M>
+class InputCoupling {
+ public:
+  using MatN = Eigen::Matrix<double, N, N>;
+
+  /// S for (B, R); valid until the next call.
+  const MatN& compute(const Eigen::Matrix<double, N, M>& B, const Eigen::Matrix<double, M, M>& R) {
+    r_factor_.compute(R);
+    b_rinv_ = r_factor_.solve(B.transpose()).transpose();  // B R^-1 (R symmetric)
+    multiply(S_, b_rinv_, B.transpose());
+    return S_;
+  }
+  [[nodiscard]] const MatN& S() const { return S_; }
+
+ private:
+  Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;
+  Eigen::Matrix<double, N, M> b_rinv_;
+  MatN S_;
+};
+
+}  // namespace qsddre::riccati
