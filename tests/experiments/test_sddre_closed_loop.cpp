@@ -76,7 +76,9 @@ TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
       for (const auto* solves : {&f.translation_solves, &f.orientation_solves}) {
         EXPECT_EQ(solves->statuses[rc::RiccatiStatus::InaccurateResult], solves->failures())
             << solver << ": " << f.last_solver_failure;
-        if (solves->failures() > 0) EXPECT_LT(solves->max_failed_horizon_s, 1.0) << solver;
+        if (solves->failures() > 0) {
+          EXPECT_LT(solves->max_failed_horizon_s, 1.0) << solver;
+        }
       }
       EXPECT_GT(f.orientation_solves.failures(), 0) << solver << ": the refusal this branch exists for";
     }

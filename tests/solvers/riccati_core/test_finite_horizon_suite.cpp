@@ -106,7 +106,15 @@ class EverySolver : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(EverySolver, TerminalConditionSymmetryDefiniteness) {
-  auto solver = make();
+  // This test is about symmetry and definiteness, not accuracy. On the
+  // orientation subsystem as flown (the paper's rate factor) backward-cvode at
+  // its default rtol 1e-11 estimates its own error at ~1.6e-8 at tau = 0.1 s,
+  // above its 1e-8 acceptance, and rightly refuses; rtol 1e-12 (as the
+  // accuracy tests ask) lets every tolerance-driven solver succeed. The closed
+  // forms ignore the option.
+  rc::RiccatiSolverOptions tight;
+  tight.relative_tolerance = 1e-12;
+  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name(), tight);
   for (const auto& p : {qsddre::testing::to_dynamic(qsddre::testing::translation_problem()),
                         qsddre::testing::to_dynamic(qsddre::testing::orientation_hover())}) {
     const auto r0 = solver->solve(p, 0.0);
