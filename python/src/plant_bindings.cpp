@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "models/quadrotor/euler_plant.hpp"
+#include "models/quadrotor/plant_input.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/quaternion_plant.hpp"
 #include "models/quadrotor/sdc_factorisation.hpp"
@@ -50,8 +51,8 @@ qq::QuadrotorParameters parameters_from(const py::handle& object) {
   return p;
 }
 
-control::ControlCommand command_from(double thrust_n, const py::handle& torque_nm) {
-  control::ControlCommand c;
+quadrotor::ControlCommand command_from(double thrust_n, const py::handle& torque_nm) {
+  quadrotor::ControlCommand c;
   c.thrust_n = thrust_n;
   c.torque_nm = finite_vector(torque_nm, "torque_nm", 3, "tau_x, tau_y, tau_z");
   Eigen::Matrix<double, 1, 1> thrust{thrust_n};
@@ -73,7 +74,7 @@ std::unique_ptr<qq::QuadrotorPlant> make_plant(const std::string& plant, const q
 }
 
 Eigen::VectorXd plant_state(const qq::QuadrotorPlant& plant, const py::handle& x) {
-  const bool quaternion = plant.kind() == control::PlantKind::Quaternion;
+  const bool quaternion = plant.kind() == quadrotor::PlantKind::Quaternion;
   Eigen::VectorXd state = finite_vector(x, "x", plant.dimension(), quaternion ? kQuaternionLayout : kEulerLayout);
   if (const auto problem = plant.representation_error(state)) throw std::invalid_argument("x: " + *problem);
   return state;
