@@ -55,6 +55,33 @@ target_compile_options(qsddre_warnings INTERFACE -Wall -Wextra -Wpedantic
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# qsddre::headers: the include directories and Eigen, without any library:
+# what a plugin compiles against (qsddre_add_plugin, cmake/qsddreConfig.cmake.in).
+add_library(qsddre_headers INTERFACE)
+add_library(qsddre::headers ALIAS qsddre_headers)
+set_target_properties(qsddre_headers PROPERTIES EXPORT_NAME headers)
+target_include_directories(qsddre_headers INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/qsddre>)
+target_link_libraries(qsddre_headers INTERFACE Eigen3::Eigen)
+target_compile_features(qsddre_headers INTERFACE cxx_std_20)
+
+# qsddre_accept_plugins(TARGET): an executable that loads plugins
+# (solvers/common/plugin.hpp: dlopen'd shared libraries that register into its
+# registries). It exports its symbols (ENABLE_EXPORTS) and contains every
+# object of the three qsddre archives (--whole-archive), whatever a plugin
+# calls; plugins link none of them (qsddre_add_plugin), so there is one copy
+# of each registry: the executable's.
+function(qsddre_accept_plugins target)
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  set(archives)
+  foreach(archive qsddre_experiments qsddre_models qsddre_solvers)
+    list(APPEND archives $<TARGET_FILE:${archive}>)
+  endforeach()
+  target_link_options(${target} PRIVATE "LINKER:--whole-archive" ${archives} "LINKER:--no-whole-archive")
+  target_link_libraries(${target} PRIVATE qsddre_experiments)
+endfunction()
+
 add_subdirectory(solvers)
 add_subdirectory(models)
 add_subdirectory(experiments)
@@ -74,7 +101,7 @@ if(QSDDRE_BUILD_BENCH)
 endif()
 
 # ---- installation and package export (find_package(qsddre)) ----
-install(TARGETS qsddre_solvers qsddre_models qsddre_experiments qsddre_warnings
+install(TARGETS qsddre_headers qsddre_solvers qsddre_models qsddre_experiments qsddre_warnings
   EXPORT qsddreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -82,11 +109,18 @@ install(TARGETS qsddre_solvers qsddre_models qsddre_experiments qsddre_warnings
 install(DIRECTORY solvers models experiments
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/qsddre
   FILES_MATCHING PATTERN "*.hpp")
+# What users run: the experiment binaries (experiments/apps), and next to
+# them the scenario and campaign files they read (<prefix>/share/qsddre/,
+# found relative to the installed binary) and the docs.
+install(DIRECTORY experiments/scenarios experiments/campaigns DESTINATION ${CMAKE_INSTALL_DATADIR}/qsddre)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES solvers/riccati/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME riccati_solver_contract.md)
 install(EXPORT qsddreTargets NAMESPACE qsddre:: FILE qsddreTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre)
 configure_package_config_file(cmake/qsddreConfig.cmake.in
   ${PROJECT_BINARY_DIR}/qsddreConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qsddre
+  PATH_VARS CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/qsddreConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/qsddreConfig.cmake

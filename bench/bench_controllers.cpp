@@ -9,6 +9,7 @@
 #include "models/control/controller_registry.hpp"
 #include "models/control/sddre_controller.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 namespace qc = qsddre::control;
@@ -67,7 +68,7 @@ void cobra_10s(benchmark::State& state) {
 }
 
 const bool registered = [] {
-  for (const auto& solver : qsddre::riccati::riccati_solver_registry<6, 3>().names()) {
+  for (const auto& solver : qsddre::riccati::riccati_solver_registry().names()) {
     for (bool warm : {false, true}) {
       benchmark::RegisterBenchmark(("sddre_step/" + solver + (warm ? "/warm" : "/cold")).c_str(),
                                    [solver, warm](benchmark::State& st) { sddre_step(st, solver, warm); })

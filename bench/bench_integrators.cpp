@@ -8,6 +8,7 @@
 
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/quadrotor_problems.hpp"
 
 namespace {
@@ -62,7 +63,7 @@ void solve_vs_horizon(benchmark::State& state, const char* solver_name) {
   const double horizon_s = static_cast<double>(state.range(0)) * 1e-3;
   const auto problem = state.range(1) == 0 ? qsddre::testing::translation_problem()
                                            : qsddre::testing::orientation_along_trajectory(0.37);
-  auto solver = rc::riccati_solver_registry<6, 3>().create(solver_name);
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(solver_name);
   rc::RiccatiResult<6> result;
   for (auto _ : state) {
     result = solver->solve(problem, horizon_s);

@@ -11,12 +11,20 @@
 //             a different frozen problem at every call, warm start on)
 //       same-problem (only tau changes between calls)
 //       n:<N>/warm: a random system drifting smoothly (warm start on)
+// The dynamic-size adapter (a solver registered for Dynamic x Dynamic only,
+// served in the 6x3 SDDRE loop): adapter/<solver>/orientation/warm/tau:1 is
+// the dynamic instantiation of a built-in behind DynamicSizeAdapter<6, 3>, to
+// compare with <solver>/orientation/warm/tau:1 (the native 6x3 one);
+// adapter-overhead/{native,adapted} is a solver that returns K = F at each
+// size, so their difference is the adapter's own cost (copies and the second
+// validation).
 // Counters: residual (diagnostics.relative_residual), error_estimate,
 // iterations (per call), fallbacks (per call), failures (per call).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,6 +34,7 @@
 #include "solvers/riccati/care/extended_pencil_care.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/common/slicot.hpp"
 #include "tests/common/slicot_care.hpp"
 #include "tests/support/quadrotor_problems.hpp"
@@ -65,7 +74,7 @@ void cold_repeated(benchmark::State& state, Solver& solver, const Problem& probl
 }
 
 void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau) {
-  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
   cold_repeated(state, *solver, problem, tau);
 }
 
@@ -87,7 +96,7 @@ void warm_along(benchmark::State& state, Solver& solver, const std::vector<Probl
 }
 
 void solver_warm_trajectory(benchmark::State& state, std::string name, double tau) {
-  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
   // Precomputed 1 kHz samples (set-up outside the timed region).
   std::vector<rc::SubsystemProblem> samples;
   for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
@@ -95,7 +104,7 @@ void solver_warm_trajectory(benchmark::State& state, std::string name, double ta
 }
 
 void solver_same_problem(benchmark::State& state, std::string name, rc::SubsystemProblem problem) {
-  auto solver = rc::riccati_solver_registry<6, 3>().create(name);
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
   (void)solver->solve(problem, 1.0);
   rc::SubsystemRiccatiSolver::Result last;
   double tau = 1.0;
@@ -108,7 +117,7 @@ void solver_same_problem(benchmark::State& state, std::string name, rc::Subsyste
 }
 
 void solver_cold_dynamic(benchmark::State& state, std::string name, int n, double tau) {
-  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
+  auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name);
   cold_repeated(state, *solver, qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n)), tau);
 }
 
@@ -116,13 +125,47 @@ void solver_cold_dynamic(benchmark::State& state, std::string name, int n, doubl
 // new frozen problem at every call (periodic, so cycling has no jump), warm
 // start on: the dynamic-size analogue of orientation/warm.
 void solver_warm_dynamic(benchmark::State& state, std::string name, int n, double tau) {
-  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
+  auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name);
   const auto base = qt::random_stabilizable_problem(n, n / 2, 42u + static_cast<unsigned>(n));
   const MatrixXd drift = qt::random_stabilizable_problem(n, n / 2, 1042u + static_cast<unsigned>(n)).A;
   constexpr int kSamples = 256;
   std::vector<rc::DynamicProblem> samples(kSamples, base);
   for (int k = 0; k < kSamples; ++k) samples[k].A += 0.05 * std::sin(2.0 * 3.141592653589793 * k / kSamples) * drift;
   warm_along(state, *solver, samples, tau);
+}
+
+// ---- the dynamic-size adapter ----
+
+// K = F: no numerical work, so a benchmark of it measures the plumbing.
+template <int N, int M>
+class TerminalWeightSolver final : public rc::FiniteHorizonRiccatiSolver<N, M> {
+ public:
+  std::string_view name() const override { return "terminal-weight"; }
+
+ protected:
+  void do_solve(const typename rc::FiniteHorizonRiccatiSolver<N, M>::Problem& p, double,
+                typename rc::FiniteHorizonRiccatiSolver<N, M>::Result& r) override {
+    r.K = p.F;
+  }
+};
+
+void adapter_warm_trajectory(benchmark::State& state, std::string name) {
+  rc::DynamicSizeAdapter<6, 3> solver(rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name));
+  std::vector<rc::SubsystemProblem> samples;
+  for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
+  warm_along(state, solver, samples, 1.0);
+}
+
+void adapter_overhead(benchmark::State& state, bool adapted) {
+  std::unique_ptr<rc::SubsystemRiccatiSolver> solver;
+  if (adapted)
+    solver = std::make_unique<rc::DynamicSizeAdapter<6, 3>>(
+        std::make_unique<TerminalWeightSolver<Eigen::Dynamic, Eigen::Dynamic>>());
+  else
+    solver = std::make_unique<TerminalWeightSolver<6, 3>>();
+  std::vector<rc::SubsystemProblem> samples;
+  for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
+  warm_along(state, *solver, samples, 1.0);
 }
 
 // ---- building blocks and SLICOT on the same inputs ----
@@ -271,7 +314,7 @@ std::string tau_label(double tau) {
 }
 
 const bool registered = [] {
-  for (const std::string& name : rc::riccati_solver_registry<6, 3>().names()) {
+  for (const std::string& name : rc::riccati_solver_registry().names()) {
     for (double tau : kHorizons) {
       benchmark::RegisterBenchmark((name + "/translation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
                                    qt::translation_problem(), tau);
@@ -316,6 +359,11 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);
   }
   benchmark::RegisterBenchmark("care-newton/orientation/warm", care_newton_trajectory);
+  for (const char* name : {"lyapunov-negative", "steady-state", "state-transition-stepped"})
+    benchmark::RegisterBenchmark((std::string("adapter/") + name + "/orientation/warm/tau:1").c_str(),
+                                 adapter_warm_trajectory, name);
+  benchmark::RegisterBenchmark("adapter-overhead/native", adapter_overhead, false);
+  benchmark::RegisterBenchmark("adapter-overhead/adapted", adapter_overhead, true);
   return true;
 }();
 

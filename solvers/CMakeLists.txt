@@ -2,11 +2,8 @@
 add_library(qsddre_solvers STATIC)
 add_library(qsddre::solvers ALIAS qsddre_solvers)
 set_target_properties(qsddre_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME qsddre_solvers)
-target_include_directories(qsddre_solvers PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/qsddre>)
 target_link_libraries(qsddre_solvers
-  PUBLIC Eigen3::Eigen
+  PUBLIC qsddre_headers
   PRIVATE $<BUILD_INTERFACE:qsddre_warnings>
           SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense ${LAPACK_LIBRARIES})

@@ -3,11 +3,19 @@ include(GoogleTest)
 
 # qsddre_add_test(NAME SOURCES... [LIBS ...]): one GoogleTest binary, its
 # cases discovered into CTest.
+# PLUGINS: the suite's main() loads QSDDRE_PLUGIN_PATH's plugins before the
+# tests are registered, so suites over registry names cover their entries too.
 function(qsddre_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  cmake_parse_arguments(ARG "PLUGINS" "" "SOURCES;LIBS" ${ARGN})
+  if(ARG_PLUGINS)
+    add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/common/plugin_test_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings GTest::gtest)
+    qsddre_accept_plugins(${name})
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings GTest::gtest_main)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} qsddre_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -33,6 +41,25 @@ add_test(NAME consumer_package
     -DPYTHON_INSTALL_DIR=${QSDDRE_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
+
+add_test(NAME readme_example COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)
+
+# A plugin (tests/plugin: a Riccati solver, an integrator and a controller in
+# one shared library) built against the installed package, run by the
+# installed experiment binaries with --plugin.
+if(QSDDRE_BUILD_EXPERIMENTS)
+  add_test(NAME plugin_package
+    COMMAND ${CMAKE_COMMAND}
+      -DQSDDRE_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DPLUGIN_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/plugin
+      -DPLUGIN_BINARY_DIR=${PROJECT_BINARY_DIR}/plugin
+      -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
+      -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_plugin_test.cmake)
+  set_tests_properties(plugin_package PROPERTIES TIMEOUT 900)
+endif()
 
 # Every class of bad input, run against the experiment binaries: exit 2, a
 # message naming the problem, nothing written; tests/BAD_INPUT.md must be the

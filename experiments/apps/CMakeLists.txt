@@ -1,10 +1,13 @@
 # experiment binaries: one small main() each
 find_package(CLI11 CONFIG REQUIRED)
 
-# qsddre_add_experiment(NAME SOURCE): one thin experiment binary in build/<preset>/bin.
+# qsddre_add_experiment(NAME SOURCE): one thin experiment binary in
+# build/<preset>/bin, installed into <prefix>/bin, accepting --plugin.
 function(qsddre_add_experiment name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE qsddre::experiments qsddre_warnings CLI11::CLI11)
+  qsddre_accept_plugins(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
 qsddre_add_experiment(riccati_accuracy riccati_accuracy.cpp)

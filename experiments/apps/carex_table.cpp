@@ -14,6 +14,7 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "experiments/core/table.hpp"
 #include "tests/common/carex_evaluation.hpp"
 
@@ -32,6 +33,7 @@ std::string number(double value) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto exit_code = qe::load_plugins(argc, argv, "carex_table", std::cerr)) return *exit_code;
   std::filesystem::path out_dir = "results/carex_table";
   bool quick = false;
   CLI::App app("CAREX: the CARE driver against SLICOT SB02MD / SB02OD and the reference roots", "carex_table");

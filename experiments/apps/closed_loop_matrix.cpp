@@ -7,12 +7,15 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "solvers/ode/integrator.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 
 int main(int argc, char** argv) {
-  auto& solvers = qsddre::riccati::riccati_solver_registry<6, 3>();
+  if (const auto exit_code = qe::load_plugins(argc, argv, "closed_loop_matrix", std::cerr)) return *exit_code;
+  auto& solvers = qsddre::riccati::riccati_solver_registry();
   std::filesystem::path out_dir = "results/closed_loop_matrix";
   bool quick = false;
   qe::MatrixOptions options;
@@ -37,14 +40,13 @@ int main(int argc, char** argv) {
     return *exit_code;
   for (const auto& s : chosen_solvers)
     if (!solvers.contains(s)) {
-      std::cerr << "closed_loop_matrix: --solver: unknown " << solvers.kind() << " \"" << s
-                << "\"; valid choices: " << solvers.joined_names() << "\n";
+      std::cerr << "closed_loop_matrix: --solver: " << solvers.unknown_name_message(s) << "\n";
       return qe::kExitBadInput;
     }
   for (const auto& i : chosen_integrators)
     if (!qsddre::ode::integrator_registry().contains(i)) {
-      std::cerr << "closed_loop_matrix: --integrator: unknown integrator \"" << i
-                << "\"; valid choices: " << qsddre::ode::integrator_registry().joined_names() << "\n";
+      std::cerr << "closed_loop_matrix: --integrator: " << qsddre::ode::integrator_registry().unknown_name_message(i)
+                << "\n";
       return qe::kExitBadInput;
     }
   if (!chosen_solvers.empty()) options.solvers = chosen_solvers;

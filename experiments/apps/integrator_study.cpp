@@ -9,6 +9,7 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "experiments/core/scenario.hpp"
 #include "experiments/study/open_loop_manoeuvre.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
@@ -90,6 +91,7 @@ qe::Plot work_precision_plot(const std::string& png, const std::string& title, c
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto exit_code = qe::load_plugins(argc, argv, "integrator_study", std::cerr)) return *exit_code;
   std::filesystem::path out_dir = "results/integrator_study";
   bool quick = false, no_plots = false;
   CLI::App app("RK4 and CVODE on the plant and on the backward-integration Riccati solvers", "integrator_study");

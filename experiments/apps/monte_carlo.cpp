@@ -34,6 +34,7 @@
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/output_files.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "experiments/monte_carlo/campaign.hpp"
 #include "experiments/monte_carlo/campaign_executor.hpp"
 #include "experiments/monte_carlo/campaign_journal.hpp"
@@ -231,6 +232,7 @@ int merge(const Options& o, const std::vector<std::string>& command_line) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto exit_code = qe::load_plugins(argc, argv, "monte_carlo", std::cerr)) return *exit_code;
   Options o;
   CLI::App app(
       "Monte Carlo campaigns: success rate, final error, energy, peak tilt and solver failures per "

@@ -10,6 +10,8 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
+#include "experiments/core/plugin_arguments.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 
@@ -38,20 +40,25 @@ std::string error_curves_csv(const std::vector<qe::AccuracyRow>& rows, const std
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto& registry = qsddre::riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  if (const auto exit_code = qe::load_plugins(argc, argv, "riccati_accuracy", std::cerr)) return *exit_code;
+  auto& registry = qsddre::riccati::riccati_solver_registry();
   std::filesystem::path out_dir = "results/riccati_accuracy";
   bool quick = false, no_plots = false;
   std::vector<std::string> solvers;
   CLI::App app("Accuracy of every finite-horizon Riccati solver against a long double reference", "riccati_accuracy");
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
-  app.add_option("--solver", solvers, "solver to study (repeatable; default: every registered one)")
-      ->check(CLI::IsMember(registry.names()));
+  app.add_option("--solver", solvers, "solver to study (repeatable; default: every registered one)");
   app.add_flag("--quick", quick, "smaller grid (1 horizon per decade, fewer problems), used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer("Registered finite-horizon Riccati solvers:\n  " + registry.joined_names("\n  "));
   if (const auto exit_code =
           qe::parse_experiment_command_line(app, argc, argv, "riccati_accuracy", out_dir, std::cout, std::cerr))
     return *exit_code;
+  for (const auto& name : solvers)
+    if (!registry.contains(name)) {
+      std::cerr << "riccati_accuracy: --solver: " << registry.unknown_name_message(name) << "\n";
+      return qe::kExitBadInput;
+    }
   if (solvers.empty()) solvers = registry.names();
 
   const auto horizons = qe::log_horizon_grid(quick ? 1 : 3);

@@ -35,8 +35,11 @@
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/matrix_file.hpp"
 #include "experiments/core/output_files.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_options.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace {
 
@@ -138,7 +141,8 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto& registry = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  if (const auto exit_code = ex::load_plugins(argc, argv, "riccati_solve", std::cerr)) return *exit_code;
+  auto& registry = rc::riccati_solver_registry();
   CLI::App app{
       "Solves the differential Riccati equation -dK/dt = Q + K A + A^T K - K B R^-1 B^T K, K(tf) = F "
       "(paper Eq. 15) for K(tf - horizon); with --solver steady-state, no --F and --root, the CARE "
@@ -156,6 +160,10 @@ int main(int argc, char** argv) {
   app.add_option("--F", paths.F, "terminal weight F = K(tf) (n x n, symmetric PSD; default zeros)");
   app.add_option("--horizon", horizon_s, "tf - t in seconds (required except for steady-state)");
   app.add_option("--out", out_path, "write K here (atomically) instead of stdout");
+  std::vector<std::string> solver_option_texts;
+  app.add_option("--solver-option", solver_option_texts,
+                 "KEY=VALUE option of the solver (repeatable; checked against the options it declares)")
+      ->type_name("KEY=VALUE");
   app.add_option("--root", root, "CARE root (with --solver steady-state, no --F): stabilizing|anti-stabilizing")
       ->check(CLI::IsMember({"stabilizing", "anti-stabilizing"}));
   app.add_option("--method", method, "CARE method (with --solver steady-state, no --F): auto|schur|pencil|sign")
@@ -166,9 +174,14 @@ int main(int argc, char** argv) {
   // Flags first, then the files: nothing is solved or written before all pass.
   std::unique_ptr<rc::DynamicRiccatiSolver> solver;
   try {
-    solver = registry.create(solver_name);
-  } catch (const qsddre::UnknownNameError& e) {
-    return fail(std::string("--solver: ") + e.what());
+    if (!registry.contains(solver_name)) return fail("--solver: " + registry.unknown_name_message(solver_name));
+    std::vector<rc::SolverOptionSetting> settings;
+    for (const auto& text : solver_option_texts) settings.push_back(rc::parse_solver_option(text));
+    rc::RiccatiSolverOptions solver_options;
+    rc::apply_solver_options(solver_options, settings, {solver_name});
+    solver = registry.create<rc::DynamicRiccatiSolver>(solver_name, solver_options);
+  } catch (const std::invalid_argument& e) {
+    return fail(std::string("--solver-option: ") + e.what());
   }
   if (!root.empty() && (solver_name != "steady-state" || !paths.F.empty()))
     return fail("--root " + root + " selects a root of the CARE: it needs --solver steady-state and no --F");

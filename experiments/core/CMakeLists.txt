@@ -32,6 +32,7 @@ target_sources(qsddre_experiments PRIVATE
   matrix_file.cpp
   metrics.cpp
   output_files.cpp
+  plugin_arguments.cpp
   plots.cpp
   provenance.cpp
   readings.cpp

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <vector>
 
+#include "experiments/core/plugin_arguments.hpp"
 #include "experiments/core/provenance.hpp"
 #include "solvers/common/format.hpp"
 
@@ -19,6 +20,7 @@ namespace qsddre::experiments {
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, std::string_view program, std::ostream& out,
                                       std::ostream& err) {
+  add_plugin_option(app);  // loaded before the app was built (load_plugins); accepted here
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -7,10 +7,12 @@
 
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
+#include "experiments/core/plugin_arguments.hpp"
 #include "experiments/core/readings.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 namespace {
@@ -22,11 +24,23 @@ std::string listing(const RegistryT& registry) {
   return os.str();
 }
 
+std::string riccati_listing() {
+  const auto& registry = riccati::riccati_solver_registry();
+  std::ostringstream os;
+  for (const auto& name : registry.names()) {
+    os << "  " << name << "  " << registry.description(name) << "\n";
+    std::string keys;
+    for (const auto& key : registry.option_keys(name)) keys += (keys.empty() ? "" : ", ") + key;
+    if (!keys.empty()) os << "      --solver-option keys: " << keys << "\n";
+  }
+  return os.str();
+}
+
 std::string registered_plugins(bool experiment_flags = true) {
   const auto flags = [&](const char* names) { return experiment_flags ? std::string(" (") + names + ")" : ""; };
   return "Registered finite-horizon Riccati solvers" + flags("--solver, --translation-solver, --orientation-solver") +
-         ":\n" + listing(riccati::riccati_solver_registry<6, 3>()) + "Registered integrators" + flags("--integrator") +
-         ":\n" + listing(ode::integrator_registry()) + "Registered controllers" + flags("--controller") + ":\n" +
+         ":\n" + riccati_listing() + "Registered integrators" + flags("--integrator") + ":\n" +
+         listing(ode::integrator_registry()) + "Registered controllers" + flags("--controller") + ":\n" +
          listing(control::controller_registry());
 }
 
@@ -46,8 +60,7 @@ std::string joined(const std::vector<std::string>& v) {
 template <class RegistryT>
 void check_flag(std::string_view flag, const std::string& name, const RegistryT& registry) {
   if (!name.empty() && !registry.contains(name))
-    throw InputError(std::string(flag) + ": unknown " + registry.kind() + " \"" + name +
-                     "\"; valid choices: " + registry.joined_names());
+    throw InputError(std::string(flag) + ": " + registry.unknown_name_message(name));
 }
 
 /// The scenario --help describes: the one --scenario names on this command
@@ -81,7 +94,7 @@ std::string registered_plugins_help(bool experiment_flags) {
 }
 
 void apply_overrides(const ExperimentOptions& o, Scenario& s) {
-  const auto& solvers = riccati::riccati_solver_registry<6, 3>();
+  const auto& solvers = riccati::riccati_solver_registry();
   check_flag("--solver", o.solver, solvers);
   check_flag("--translation-solver", o.translation_solver, solvers);
   check_flag("--orientation-solver", o.orientation_solver, solvers);
@@ -100,10 +113,19 @@ void apply_overrides(const ExperimentOptions& o, Scenario& s) {
   if (!o.integrator.empty()) s.integrator = o.integrator;
   if (!o.controllers.empty()) s.controllers = o.controllers;
   validate_names(s, "after command-line overrides");
+  for (const auto& text : o.solver_options) {
+    try {
+      s.solver_option_settings.push_back(riccati::parse_solver_option(text));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--solver-option: ") + e.what());
+    }
+  }
+  apply_solver_option_settings(s, o.solver_options.empty() ? "after command-line overrides" : "--solver-option");
 }
 
 int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const ExperimentRun& run, std::ostream& out,
                         std::ostream& err) {
+  if (const auto exit_code = load_plugins(argc, argv, spec.name, err)) return *exit_code;
   ExperimentOptions options;
   options.out_dir = std::filesystem::path("results") / spec.name;
   options.scenario_file =
@@ -119,6 +141,10 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
   app.add_option("--integrator", options.integrator, "plant integrator (default: the scenario's)");
   app.add_option("--controller", options.controllers, "controller to fly (repeatable; default: the scenario's list)");
   app.add_option("--variant", options.variants, "reading of the paper to fly (repeatable; listed below)");
+  app.add_option("--solver-option", options.solver_options,
+                 "KEY=VALUE option of the SDDRE solvers (repeatable; checked against the options they declare, "
+                 "solvers/riccati/solver_options.hpp)")
+      ->type_name("KEY=VALUE");
   app.add_flag("--quick", options.quick, "cheaper variant (used in CI)");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer(scenario_help(argc, argv, options.scenario_file) + registered_plugins() +

@@ -12,9 +12,11 @@
 // (default experiments/scenarios/<experiment>.json), --solver (both SDDRE
 // subsystems), --translation-solver, --orientation-solver, --integrator,
 // --controller NAME (repeatable; default: the scenario's list), --variant NAME
-// (repeatable: a reading of the paper, readings.hpp), --quick, --no-plots,
-// --force (command_line.hpp: output directory ownership). --help lists the registered solvers, integrators and
-// controllers.
+// (repeatable: a reading of the paper, readings.hpp), --solver-option KEY=VALUE
+// (repeatable; the SDDRE solvers' options, checked against what they declare),
+// --plugin PATH (repeatable), --quick, --no-plots, --force (command_line.hpp:
+// output directory ownership). --help lists the registered solvers,
+// integrators and controllers.
 
 #include <filesystem>
 #include <functional>
@@ -38,6 +40,7 @@ struct ExperimentOptions {
   std::string integrator;
   std::vector<std::string> controllers;
   std::vector<std::string> variants;  ///< --variant: readings of the paper (readings.hpp) on top of the scenario's
+  std::vector<std::string> solver_options;  ///< --solver-option KEY=VALUE, in order
   bool quick = false;
   bool plots = true;
   /// The scenario file is one of the paper's (regulation.json or cobra.json, byte for byte):
@@ -76,8 +79,8 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
 [[nodiscard]] std::string registered_plugins_help(bool experiment_flags = true);
 
 /// Applies --solver / --translation-solver / --orientation-solver /
-/// --integrator / --controller / --variant to a scenario and re-validates the names
-/// (InputError on an unknown one).
+/// --integrator / --controller / --variant / --solver-option to a scenario and
+/// re-validates the names and the solver options (InputError on an unknown one).
 void apply_overrides(const ExperimentOptions& options, Scenario& scenario);
 
 }  // namespace qsddre::experiments

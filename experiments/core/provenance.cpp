@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "qsddre_git_revision.h"  // generated at build time (experiments/core/git_revision.cmake)
+#include "solvers/common/plugin_loader.hpp"
 #ifndef QSDDRE_BUILD_TYPE
 #define QSDDRE_BUILD_TYPE "unknown"
 #endif
@@ -59,7 +60,14 @@ std::string provenance_json(const Provenance& p) {
      << "  \"cxx_flags\": " << json_string(QSDDRE_CXX_FLAGS) << ",\n"
      << "  \"command_line\": [";
   for (size_t i = 0; i < p.command_line.size(); ++i) os << (i ? ", " : "") << json_string(p.command_line[i]);
-  os << "],\n  \"seed\": " << p.seed << ",\n  \"date_utc\": " << json_string(date) << ",\n"
+  os << "],\n  \"plugins\": [";
+  const auto& plugins = loaded_plugins();
+  for (size_t i = 0; i < plugins.size(); ++i)
+    os << (i ? ",\n    " : "\n    ") << "{\"name\": " << json_string(plugins[i].name)
+       << ", \"file\": " << json_string(plugins[i].file) << ", \"build_id\": " << json_string(plugins[i].build_id)
+       << "}";
+  os << (plugins.empty() ? "" : "\n  ") << "],\n  \"seed\": " << p.seed << ",\n  \"date_utc\": " << json_string(date)
+     << ",\n"
      << "  \"scenario_file\": " << json_string(p.scenario_file) << ",\n"
      << "  \"scenario_fnv1a64\": " << json_string(p.scenario_fnv1a64) << ",\n  \"files\": [";
   for (size_t i = 0; i < p.files.size(); ++i) os << (i ? ", " : "") << json_string(p.files[i]);

@@ -1,6 +1,7 @@
 #pragma once
 // provenance.json (docs/architecture.md, section 5): what produced a result — git revision, build type,
-// compiler, flags, command line, seed, date, the scenario file and its
+// compiler, flags, command line, the plugins loaded (name, file, build id;
+// solvers/common/plugin_loader.hpp), seed, date, the scenario file and its
 // content hash, and the manifest: every file the run wrote into its output
 // directory (experiment_output.hpp removes them before the next run of the
 // same experiment writes there).

@@ -11,6 +11,7 @@
 #include "solvers/common/format.hpp"
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 #ifndef QSDDRE_SCENARIO_DIR
 #define QSDDRE_SCENARIO_DIR "experiments/scenarios"
@@ -102,11 +103,23 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   s.controllers = top.strings("controllers");
 
   const JsonNode sddre = top.object("sddre");
-  sddre.allow_only({"translation_solver", "orientation_solver", "translation", "orientation"});
+  sddre.allow_only({"translation_solver", "orientation_solver", "translation", "orientation", "solver_options"});
   s.controller.translation_solver = sddre.string("translation_solver");
   s.controller.orientation_solver = sddre.string("orientation_solver");
   s.controller.translation = read_weights(sddre.object("translation"));
   s.controller.orientation = read_weights(sddre.object("orientation"));
+  if (sddre.has("solver_options")) {
+    const nlohmann::json& options = sddre.raw("solver_options");
+    if (!options.is_object()) sddre.fail(sddre.child("solver_options"), "must be an object {\"key\": value}");
+    for (const auto& [key, value] : options.items()) {
+      if (value.is_string())
+        s.solver_option_settings.emplace_back(key, value.get<std::string>());
+      else if (value.is_number())
+        s.solver_option_settings.emplace_back(key, JsonNode::format(value.get<double>()));
+      else
+        sddre.fail(sddre.child("solver_options") + "/" + key, "must be a number or a string");
+    }
+  }
 
   const JsonNode pd = top.object("pd");
   pd.allow_only({"kp_translation", "kd_translation", "kp_orientation", "kd_orientation"});
@@ -144,19 +157,29 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     }
   }
   validate_names(s, source);
+  apply_solver_option_settings(s, "scenario " + std::string(source) + ": /sddre/solver_options");
   return s;
+}
+
+void apply_solver_option_settings(Scenario& s, std::string_view where) {
+  try {
+    riccati::apply_solver_options(s.controller.solver_options, s.solver_option_settings,
+                                  {s.controller.translation_solver, s.controller.orientation_solver});
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(where) + ": " + e.what());
+  }
 }
 
 void validate_names(const Scenario& s, std::string_view source) {
   const auto check = [&](std::string_view path, const std::string& name, const auto& registry) {
     if (!registry.contains(name))
-      throw InputError("scenario " + std::string(source) + ": " + std::string(path) + ": unknown " + registry.kind() +
-                       " \"" + name + "\"; valid choices: " + registry.joined_names());
+      throw InputError("scenario " + std::string(source) + ": " + std::string(path) + ": " +
+                       registry.unknown_name_message(name));
   };
   for (std::size_t i = 0; i < s.controllers.size(); ++i)
     check("/controllers/" + std::to_string(i), s.controllers[i], control::controller_registry());
-  check("/sddre/translation_solver", s.controller.translation_solver, riccati::riccati_solver_registry<6, 3>());
-  check("/sddre/orientation_solver", s.controller.orientation_solver, riccati::riccati_solver_registry<6, 3>());
+  check("/sddre/translation_solver", s.controller.translation_solver, riccati::riccati_solver_registry());
+  check("/sddre/orientation_solver", s.controller.orientation_solver, riccati::riccati_solver_registry());
   check("/integrator", s.integrator, ode::integrator_registry());
 }
 
@@ -168,8 +191,17 @@ Scenario load_scenario(const std::filesystem::path& path) {
   return parse_scenario(text.str(), path.string());
 }
 
+std::filesystem::path installed_data_directory(std::string_view name,
+                                               const std::filesystem::path& source_tree_directory) {
+  std::error_code ec;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return source_tree_directory;
+  const std::filesystem::path installed = program.parent_path().parent_path() / "share" / "qsddre" / name;
+  return std::filesystem::is_directory(installed, ec) ? installed : source_tree_directory;
+}
+
 std::filesystem::path builtin_scenario_directory() {
-  return QSDDRE_SCENARIO_DIR;
+  return installed_data_directory("scenarios", QSDDRE_SCENARIO_DIR);
 }
 
 }  // namespace qsddre::experiments

@@ -33,6 +33,7 @@
 #include "experiments/core/input_error.hpp"
 #include "models/control/controller.hpp"
 #include "models/control/controller_options.hpp"
+#include "solvers/riccati/solver_options.hpp"
 
 namespace qsddre::experiments {
 
@@ -58,6 +59,10 @@ struct Scenario {
   double integrator_max_step_s = 1e-3;
   std::vector<std::string> controllers;
   std::vector<std::string> variants;  ///< readings applied to `controller` (readings.hpp)
+  /// The SDDRE solvers' options as KEY, VALUE text: the file's
+  /// "sddre/solver_options", then --solver-option; applied to
+  /// controller.solver_options after checking the solvers declare them.
+  std::vector<riccati::SolverOptionSetting> solver_option_settings;
 };
 
 /// Parses and validates a scenario; source names the file in error messages.
@@ -70,7 +75,19 @@ struct Scenario {
 /// integrator) against the registries; throws InputError naming `what`.
 void validate_names(const Scenario& scenario, std::string_view source);
 
-/// Directory of the scenario files shipped with the source tree.
+/// Applies scenario.solver_option_settings to scenario.controller.solver_options
+/// after checking that both SDDRE solvers declare each key; InputError
+/// ("<where>: solver option k=v: ...") otherwise.
+void apply_solver_option_settings(Scenario& scenario, std::string_view where);
+
+/// The scenario files: <prefix>/share/qsddre/scenarios when this program is
+/// an installed one (<prefix>/bin/<program>), else the source tree's
+/// experiments/scenarios.
 [[nodiscard]] std::filesystem::path builtin_scenario_directory();
+
+/// <prefix>/share/qsddre/<name> when the running program is <prefix>/bin/<program>
+/// of an installed package and that directory exists; `source_tree_directory` otherwise.
+[[nodiscard]] std::filesystem::path installed_data_directory(std::string_view name,
+                                                             const std::filesystem::path& source_tree_directory);
 
 }  // namespace qsddre::experiments

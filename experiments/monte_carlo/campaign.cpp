@@ -9,6 +9,7 @@
 #include "experiments/core/json_node.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 #ifndef QSDDRE_CAMPAIGN_DIR
 #define QSDDRE_CAMPAIGN_DIR "experiments/campaigns"
@@ -56,16 +57,14 @@ void read_controllers(const JsonNode& top, Campaign& c) {
   const std::vector<std::string> names = top.strings("controllers");
   const std::vector<std::string> solvers = top.strings("sddre_solvers");
   const auto& controllers = control::controller_registry();
-  const auto& solver_registry = riccati::riccati_solver_registry<6, 3>();
+  const auto& solver_registry = riccati::riccati_solver_registry();
   for (std::size_t i = 0; i < solvers.size(); ++i)
     if (!solver_registry.contains(solvers[i]))
-      top.fail("/sddre_solvers/" + std::to_string(i),
-               "unknown riccati solver \"" + solvers[i] + "\"; valid choices: " + solver_registry.joined_names());
+      top.fail("/sddre_solvers/" + std::to_string(i), solver_registry.unknown_name_message(solvers[i]));
   std::set<std::string> labels;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (!controllers.contains(names[i]))
-      top.fail("/controllers/" + std::to_string(i),
-               "unknown controller \"" + names[i] + "\"; valid choices: " + controllers.joined_names());
+      top.fail("/controllers/" + std::to_string(i), controllers.unknown_name_message(names[i]));
     if (names[i] == "sddre") {
       for (const auto& solver : solvers) c.controllers.push_back({"sddre/" + solver, names[i], solver});
     } else {
@@ -112,7 +111,7 @@ void read_distributions(const JsonNode& top, Campaign& c) {
 /// Rewrites "controllers" / "sddre_solvers" to fly only the given labels.
 void select_controllers(json& root, const std::vector<std::string>& labels) {
   const auto& controllers = control::controller_registry();
-  const auto& solvers = riccati::riccati_solver_registry<6, 3>();
+  const auto& solvers = riccati::riccati_solver_registry();
   json names = json::array();
   json sddre_solvers = json::array();
   bool all_sddre_solvers = false;
@@ -126,12 +125,11 @@ void select_controllers(json& root, const std::vector<std::string>& labels) {
     } else if (sddre) {
       const std::string solver = label.substr(6);
       if (!solvers.contains(solver))
-        throw InputError("--controller " + label + ": unknown riccati solver \"" + solver +
-                         "\"; valid choices: " + solvers.joined_names());
+        throw InputError("--controller " + label + ": " + solvers.unknown_name_message(solver));
       sddre_solvers.push_back(solver);
     } else if (!controllers.contains(label)) {
-      throw InputError("--controller: unknown controller \"" + label + "\"; valid choices: " +
-                       controllers.joined_names() + " (sddre as sddre/<solver> for one solver)");
+      throw InputError("--controller: " + controllers.unknown_name_message(label) +
+                       " (sddre as sddre/<solver> for one solver)");
     } else {
       names.push_back(label);
     }
@@ -197,7 +195,7 @@ Campaign load_campaign(const std::filesystem::path& path, const CampaignOverride
 }
 
 std::filesystem::path builtin_campaign_directory() {
-  return QSDDRE_CAMPAIGN_DIR;
+  return installed_data_directory("campaigns", QSDDRE_CAMPAIGN_DIR);
 }
 
 }  // namespace qsddre::experiments

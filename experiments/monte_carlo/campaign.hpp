@@ -107,7 +107,7 @@ struct CampaignOverrides {
                                       const std::filesystem::path& directory, const CampaignOverrides& overrides = {});
 [[nodiscard]] Campaign load_campaign(const std::filesystem::path& path, const CampaignOverrides& overrides = {});
 
-/// experiments/campaigns in the source tree.
+/// <prefix>/share/qsddre/campaigns for an installed program, else experiments/campaigns in the source tree.
 [[nodiscard]] std::filesystem::path builtin_campaign_directory();
 
 }  // namespace qsddre::experiments

@@ -8,6 +8,7 @@
 #include "experiments/core/flight.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 
@@ -24,8 +25,8 @@ Eigen::MatrixXd gain(const riccati::DynamicProblem& p, const Eigen::MatrixXd& K)
 // orientation subsystem at tf, where K = F_o has no rate block.)
 std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSeries& series,
                                                 const std::string& solver_name, int samples) {
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  auto solver = registry.create(solver_name, s.controller.solver_options);
+  auto& registry = riccati::riccati_solver_registry();
+  auto solver = registry.create<riccati::DynamicRiccatiSolver>(solver_name, s.controller.solver_options);
   const std::size_t t_col = series.column_index("t_s");
   struct Worst {
     double difference = 0.0, scale = 0.0;

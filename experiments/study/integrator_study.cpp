@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 
@@ -160,7 +161,7 @@ std::vector<PlantStudyRow> run_plant_integrator_study(const std::vector<FlightCa
 
 std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vector<StudyProblem>& problems,
                                                                  const std::vector<double>& horizons_s, bool quick) {
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto& registry = riccati::riccati_solver_registry();
   const std::vector<double> steps =
       quick ? std::vector<double>{4e-3, 2e-3} : std::vector<double>{8e-3, 4e-3, 2e-3, 1e-3, 5e-4};
   const std::vector<double> rtols =
@@ -170,7 +171,7 @@ std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vect
     for (double tau : horizons_s) {
       const auto reference = riccati::reference_riccati_solution(problem.problem, tau);
       auto run = [&](const std::string& solver_name, double knob, const riccati::RiccatiSolverOptions& options) {
-        auto solver = registry.create(solver_name, options);
+        auto solver = registry.create<riccati::DynamicRiccatiSolver>(solver_name, options);
         const auto start = std::chrono::steady_clock::now();
         const auto result = solver->solve(problem.problem, tau);
         RiccatiIntegrationRow row{solver_name,

@@ -9,6 +9,7 @@
 #include "experiments/study/breakdown_theory.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
 #include "solvers/riccati/finite_horizon/reference_solution.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 
@@ -52,7 +53,7 @@ std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& pro
                                             const std::vector<std::string>& solvers,
                                             const std::vector<double>& horizons_s,
                                             const riccati::RiccatiSolverOptions& options) {
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto& registry = riccati::riccati_solver_registry();
   std::vector<AccuracyRow> rows;
   for (const auto& problem : problems) {
     std::vector<Eigen::MatrixXd> reference;
@@ -62,7 +63,8 @@ std::vector<AccuracyRow> run_accuracy_study(const std::vector<StudyProblem>& pro
       reference.push_back(ref.ok ? ref.K : Eigen::MatrixXd());
     }
     for (const auto& name : solvers) {
-      auto solver = registry.create(name, options);  // one object per problem: warm starts act along the horizon grid
+      auto solver = registry.create<riccati::DynamicRiccatiSolver>(
+          name, options);  // one object per problem: warm starts act along the horizon grid
       // Integrating the dense DRE costs O(n^3) per RHS over n(n+1)/2 unknowns
       // (and CVODE's finite-difference Jacobian O(n^2) RHS): beyond n = 12 the
       // backward-* solvers would take hours on the grid, so they are skipped.

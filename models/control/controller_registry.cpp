@@ -27,12 +27,7 @@ void add_builtins(ControllerRegistry& registry) {
 }  // namespace
 
 ControllerRegistry& controller_registry() {
-  static ControllerRegistry registry = [] {
-    ControllerRegistry r("controller");
-    add_builtins(r);
-    return r;
-  }();
-  return registry;
+  return registry_instance<ControllerRegistry>("controller", add_builtins);
 }
 
 }  // namespace qsddre::control

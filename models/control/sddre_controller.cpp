@@ -8,6 +8,7 @@
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/sdc_factorisation.hpp"
 #include "models/quadrotor/state_layout.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::control {
 namespace {
@@ -42,7 +43,7 @@ SddreController::Subsystem::Subsystem(const char* subsystem_name, const std::str
                                       const SubsystemWeights& weights,
                                       const riccati::RiccatiSolverOptions& solver_options)
     : name(subsystem_name),
-      solver(riccati::riccati_solver_registry<6, 3>().create(solver_name, solver_options)),
+      solver(riccati::riccati_solver_registry().create<riccati::SubsystemRiccatiSolver>(solver_name, solver_options)),
       input_weight_inverse(checked_inverse(weights.input_weight, subsystem_name)) {
   problem.Q = weights.state_weight;
   problem.R = weights.input_weight;

@@ -50,8 +50,9 @@ def care(A, B, Q, R, method="schur", root="stabilizing", X0=None, check=True):
 
 
 def solvers():
-    """The registered solvers: [{name, description, controller}], controller
-    True when the SDDRE controller can fly it (the 6 x 3 registry)."""
+    """The registered solvers: [{name, description, controller}]; controller
+    is True for every one (one registration serves every size, the SDDRE
+    controller's 6 x 3 subsystems included)."""
     return _core.solvers()
 
 

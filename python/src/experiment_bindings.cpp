@@ -11,6 +11,7 @@
 #include "experiments/core/flight.hpp"
 #include "experiments/study/riccati_accuracy.hpp"
 #include "python/src/bindings.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace py = pybind11;
 namespace qe = qsddre::experiments;
@@ -87,7 +88,7 @@ py::dict fly(const py::handle& scenario_argument, const std::string& controller,
 }
 
 py::dict riccati_accuracy(const std::vector<std::string>& solvers, bool quick) {
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  const auto& registry = riccati::riccati_solver_registry();
   for (const auto& name : solvers) (void)registry.description(name);  // UnknownNameError naming the valid ones
   std::vector<qe::AccuracyRow> rows;
   std::vector<qe::AccuracySummary> summary;

@@ -8,7 +8,7 @@
 
 #include "python/src/numpy_arrays.hpp"
 #include "python/src/riccati_names.hpp"
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace py = pybind11;
 
@@ -24,10 +24,8 @@ class PythonSolverTrampoline : public PythonSolverInterface {
   void reset() override { PYBIND11_OVERRIDE(void, PythonSolverInterface, reset, ); }
 };
 
-template <int N, int M>
-class PythonRiccatiSolver final : public riccati::FiniteHorizonRiccatiSolver<N, M> {
+class PythonRiccatiSolver final : public riccati::DynamicRiccatiSolver {
  public:
-  using Base = riccati::FiniteHorizonRiccatiSolver<N, M>;
   /// Called with the GIL held.
   PythonRiccatiSolver(std::string name, py::object instance)
       : name_(std::move(name)), instance_(std::move(instance)), solver_(instance_.cast<PythonSolverInterface*>()) {}
@@ -44,12 +42,12 @@ class PythonRiccatiSolver final : public riccati::FiniteHorizonRiccatiSolver<N, 
   }
 
  protected:
-  void do_solve(const typename Base::Problem& problem, double horizon_s, typename Base::Result& result) override {
-    const Eigen::MatrixXd A = problem.A, B = problem.B, Q = problem.Q, R = problem.R, F = problem.F;
+  void do_solve(const Problem& problem, double horizon_s, Result& result) override {
+    const Eigen::Index n = problem.A.rows();
     py::gil_scoped_acquire gil;
     py::object K;
     try {
-      K = solver_->solve(A, B, Q, R, F, horizon_s);
+      K = solver_->solve(problem.A, problem.B, problem.Q, problem.R, problem.F, horizon_s);
     } catch (py::error_already_set& e) {
       if (!e.matches(py::module_::import("qsddre._errors").attr("SolverFailure"))) throw;
       result.status =
@@ -60,10 +58,10 @@ class PythonRiccatiSolver final : public riccati::FiniteHorizonRiccatiSolver<N, 
       return;
     }
     const Eigen::MatrixXd value = matrix_argument(K, "K returned by Python solver '" + name_ + "'");
-    if (value.rows() != A.rows() || value.cols() != A.rows())
+    if (value.rows() != n || value.cols() != n)
       throw ArrayConversionError("K returned by Python solver '" + name_ + "': is " + std::to_string(value.rows()) +
-                                 "x" + std::to_string(value.cols()) + ", must be " + std::to_string(A.rows()) + "x" +
-                                 std::to_string(A.rows()) + " (n x n, n from A)");
+                                 "x" + std::to_string(value.cols()) + ", must be " + std::to_string(n) + "x" +
+                                 std::to_string(n) + " (n x n, n from A)");
     result.K = value;
     result.status = riccati::RiccatiStatus::Success;
   }
@@ -74,35 +72,33 @@ class PythonRiccatiSolver final : public riccati::FiniteHorizonRiccatiSolver<N, 
   PythonSolverInterface* solver_;
 };
 
-template <int N, int M>
-typename riccati::RiccatiSolverRegistry<N, M>::Factory factory_for(const std::string& name,
-                                                                   const py::object* python_factory) {
-  return [name, python_factory](
-             const riccati::RiccatiSolverOptions&) -> std::unique_ptr<riccati::FiniteHorizonRiccatiSolver<N, M>> {
-    py::gil_scoped_acquire gil;
-    py::object instance = (*python_factory)();
-    if (!py::isinstance<PythonSolverInterface>(instance))
-      throw std::invalid_argument("the factory of Python solver '" + name +
-                                  "' must return a qsddre.riccati.Solver, got " +
-                                  py::str(py::type::handle_of(instance).attr("__name__")).cast<std::string>());
-    return std::make_unique<PythonRiccatiSolver<N, M>>(name, std::move(instance));
-  };
+riccati::RiccatiSolverRegistry::Factory<riccati::DynamicRiccatiSolver> factory_for(const std::string& name,
+                                                                                   const py::object* python_factory) {
+  return
+      [name, python_factory](const riccati::RiccatiSolverOptions&) -> std::unique_ptr<riccati::DynamicRiccatiSolver> {
+        py::gil_scoped_acquire gil;
+        py::object instance = (*python_factory)();
+        if (!py::isinstance<PythonSolverInterface>(instance))
+          throw std::invalid_argument("the factory of Python solver '" + name +
+                                      "' must return a qsddre.riccati.Solver, got " +
+                                      py::str(py::type::handle_of(instance).attr("__name__")).cast<std::string>());
+        return std::make_unique<PythonRiccatiSolver>(name, std::move(instance));
+      };
 }
 
 }  // namespace
 
 void register_python_solver(const std::string& name, const std::string& description, py::object factory) {
-  auto& dynamic = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  auto& subsystem = riccati::riccati_solver_registry<6, 3>();
-  if (dynamic.contains(name) || subsystem.contains(name))
-    throw std::invalid_argument(dynamic.kind() + " '" + name + "' is already registered");
+  auto& registry = riccati::riccati_solver_registry();
+  if (registry.contains(name)) throw std::invalid_argument(registry.kind() + " '" + name + "' is already registered");
   if (!PyCallable_Check(factory.ptr())) throw std::invalid_argument("register_solver: factory must be callable");
   // The registries are C++ statics that outlive the interpreter: the factory
   // is kept by a reference that is never dropped (dropping it after Python
   // has shut down would crash at exit).
   const auto* kept = new py::object(std::move(factory));
-  dynamic.add(name, description, factory_for<Eigen::Dynamic, Eigen::Dynamic>(name, kept));
-  subsystem.add(name, description, factory_for<6, 3>(name, kept));
+  // One dynamic-size registration: the SDDRE loop's 6 x 3 subsystems get it
+  // through riccati::DynamicSizeAdapter, as any dynamic-size solver.
+  registry.add(name, description, factory_for(name, kept));
 }
 
 void bind_python_solver(py::module_& m) {
@@ -116,7 +112,7 @@ Register with qsddre.riccati.register_solver(name, description, factory).)doc")
            py::arg("horizon_s"))
       .def("reset", &PythonSolverInterface::reset);
   m.def("register_solver", &register_python_solver, py::arg("name"), py::arg("description"), py::arg("factory"),
-        "Adds a Python solver factory to the dynamic-size and the 6 x 3 (controller) registries.");
+        "Adds a Python solver factory to the Riccati solver registry (every size, the controller's 6 x 3 included).");
 }
 
 }  // namespace qsddre::python

@@ -4,15 +4,14 @@
 // A Python class subclasses qsddre.riccati.Solver (PythonSolverInterface
 // below, with a pybind11 trampoline) and implements
 //     solve(self, A, B, Q, R, F, horizon_s) -> K      (numpy in, numpy out)
-// register_python_solver() adds a factory of such objects to BOTH solver
-// registries: the dynamic-size one (riccati_solve-style calls, the
-// riccati_accuracy study) and the fixed 6 x 3 one that the SDDRE controller
-// creates its subsystem solvers from. One registration serves both sizes
-// through PythonRiccatiSolver<N, M>, an adapter from the fixed- or
-// dynamic-size interface to the Python object: it copies the problem into
-// dynamic matrices, takes the GIL (the C++ loop runs with it released),
-// calls the Python method, and copies K back (checked by the library like
-// any solver's K: finite, symmetric, PSD).
+// register_python_solver() adds a factory of such objects to the Riccati
+// solver registry (solvers/riccati/solver_registry.hpp) as a dynamic-size
+// solver: riccati_solve-style calls and the riccati_accuracy study use it as
+// is, and the SDDRE controller's 6 x 3 subsystems get it through
+// riccati::DynamicSizeAdapter like any dynamic-size solver. PythonRiccatiSolver
+// takes the GIL (the C++ loop runs with it released), calls the Python method,
+// and copies K back (checked by the library like any solver's K: finite,
+// symmetric, PSD).
 //
 // A Python solver reports a failure by raising qsddre.riccati.SolverFailure
 // (status name, message): the adapter turns it into that status, so the
@@ -36,9 +35,9 @@ class PythonSolverInterface {
   virtual void reset() {}
 };
 
-/// Adds name to the dynamic-size and the 6 x 3 solver registries; factory()
-/// must return a PythonSolverInterface instance. Throws std::invalid_argument
-/// when the name is taken in either registry (neither is changed then).
+/// Adds name to the Riccati solver registry (every size); factory() must
+/// return a PythonSolverInterface instance. Throws std::invalid_argument when
+/// the name is taken (the registry is not changed then).
 void register_python_solver(const std::string& name, const std::string& description, pybind11::object factory);
 
 /// Binds Solver, register_solver and SolverFailure's handling into m.

@@ -14,6 +14,7 @@
 #include "python/src/riccati_names.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/care/sign_function_care.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace py = pybind11;
 namespace rc = qsddre::riccati;
@@ -53,9 +54,9 @@ rc::DynamicProblem problem_from(const py::handle& A, const py::handle& B, const 
 
 py::dict solve(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R, const py::handle& F,
                std::optional<double> horizon_s, const std::string& solver_name, const py::dict& options) {
-  auto& registry = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
   const rc::RiccatiSolverOptions solver_options = solver_options_from_dict(options);
-  std::unique_ptr<rc::DynamicRiccatiSolver> solver = registry.create(solver_name, solver_options);
+  std::unique_ptr<rc::DynamicRiccatiSolver> solver =
+      rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(solver_name, solver_options);
   if (!horizon_s && solver_name != "steady-state")
     throw std::invalid_argument("horizon is required for the finite-horizon solver '" + solver_name + "'");
   const rc::DynamicProblem problem = problem_from(A, B, Q, R, F);
@@ -150,12 +151,14 @@ py::dict care(const py::handle& A, const py::handle& B, const py::handle& Q, con
 }
 
 py::list solvers() {
-  auto& dynamic = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  auto& subsystem = rc::riccati_solver_registry<6, 3>();
+  // One registration serves every size (solvers/riccati/solver_registry.hpp),
+  // so every registered solver can fly in the controller: "controller" is
+  // true for each, kept so that callers checking it keep working.
+  const auto& registry = rc::riccati_solver_registry();
   py::list out;
-  for (const auto& name : dynamic.names())
-    out.append(py::dict(py::arg("name") = name, py::arg("description") = dynamic.description(name),
-                        py::arg("controller") = subsystem.contains(name)));
+  for (const auto& name : registry.names())
+    out.append(py::dict(py::arg("name") = name, py::arg("description") = registry.description(name),
+                        py::arg("controller") = true));
   return out;
 }
 

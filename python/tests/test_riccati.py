@@ -126,7 +126,7 @@ def test_unknown_solver_has_riccati_solves_text(problem_files, orientation_probl
     # The same text, except that this process may list the Python solvers other tests registered.
     binary_text, binary_names = err.strip().removeprefix("riccati_solve: --solver: ").split("; valid choices: ")
     python_text, python_names = str(caught.value).split("; valid choices: ")
-    assert binary_text == python_text == "unknown riccati solver 'no-such-solver'"
+    assert binary_text == python_text == 'unknown riccati solver "no-such-solver"'
     assert set(binary_names.split(", ")) == {n for n in python_names.split(", ") if not n.startswith("python-")}
 
 

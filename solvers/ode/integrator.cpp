@@ -58,12 +58,7 @@ void add_builtins(IntegratorRegistry& registry) {
 }  // namespace
 
 IntegratorRegistry& integrator_registry() {
-  static IntegratorRegistry registry = [] {
-    IntegratorRegistry r("integrator");
-    add_builtins(r);
-    return r;
-  }();
-  return registry;
+  return registry_instance<IntegratorRegistry>("integrator", add_builtins);
 }
 
 }  // namespace qsddre::ode

@@ -73,6 +73,10 @@ class Integrator {
   IntegrationResult integrate(const OdeSystem& system, double t0, double t1, Eigen::Ref<Eigen::VectorXd> x);
 
   [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Order p of a fixed-step method (global error ~ h^p): users compare runs
+  /// at h and 2h (step doubling, BackwardIntegrationSolver). 0: adaptive or
+  /// unknown (compared by tolerance proportionality instead).
+  [[nodiscard]] virtual int order() const { return 0; }
   /// Statistics of the last integrate() call.
   [[nodiscard]] const IntegratorStats& last_stats() const { return last_stats_; }
 

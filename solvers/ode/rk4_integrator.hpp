@@ -19,6 +19,7 @@ class Rk4Integrator final : public Integrator {
   explicit Rk4Integrator(const IntegratorOptions& options = {});
 
   [[nodiscard]] std::string_view name() const override { return "rk4"; }
+  [[nodiscard]] int order() const override { return 4; }
 
   /// Number of equal steps the interval [t0, t1] is split into.
   [[nodiscard]] long step_count(double t0, double t1) const;

@@ -18,5 +18,6 @@ target_sources(qsddre_solvers PRIVATE
   finite_horizon/riccati_ode.cpp
   finite_horizon/state_transition_solver.cpp
   finite_horizon/steady_state_riccati_solver.cpp
+  solver_options.cpp
   solver_registry.cpp)
 add_subdirectory(multiprecision)

@@ -16,6 +16,7 @@ import argparse
 import copy
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -96,6 +97,16 @@ case('unknown integrator name (flag)', 'regulation', ['--integrator', 'euler'],
      '--integrator: unknown integrator "euler"; valid choices: cvode, rk4')
 case('unknown controller name (flag)', 'cobra', ['--controller', 'sddre', '--controller', 'lqr'],
      '--controller: unknown controller "lqr"; valid choices:')
+case('unknown solver option (flag)', 'regulation', ['--solver-option', 'no_such_key=1'],
+     '--solver-option: solver option no_such_key=1: riccati solver "lyapunov-negative" has no option "no_such_key"; '
+     'its options: care_method')
+case('solver option without a value (flag)', 'regulation', ['--solver-option', 'max_step_s'],
+     '--solver-option: solver option "max_step_s": expected KEY=VALUE')
+case('solver option out of range (flag)', 'regulation', ['--solver', 'backward-rk4', '--solver-option', 'max_step_s=-1'],
+     'solver option max_step_s=-1: must be a finite number > 0')
+case('plugin file missing', 'regulation', ['--plugin', '@TMP@/none.so'], 'plugin <tmp>/none.so: no such file')
+case('plugin not a shared library', 'regulation', ['--plugin', '@TMP@/not_a_plugin.so'],
+     'not_a_plugin.so: cannot be loaded', files={'not_a_plugin.so': 'x\n'})
 case('--out is an existing file', 'regulation', ['--out', '@TMP@/a_file'],
      'exists and is not a directory', files={'a_file': 'x\n'})
 case('unknown reading (flag)', 'regulation', ['--variant', 'b_t_nonsense'],
@@ -155,6 +166,9 @@ case('unknown solver name (scenario)', 'regulation', ['--scenario', S],
      scenario=edited([('sddre/translation_solver', 'euler')]))
 case('unknown reading (scenario)', 'regulation', ['--scenario', S],
      '/variants/0: unknown reading "literal"; valid choices:', scenario=edited([('variants', ['literal'])]))
+case('unknown solver option (scenario)', 'regulation', ['--scenario', S],
+     '/sddre/solver_options: solver option no_such_key=1: riccati solver "lyapunov-negative" has no option',
+     scenario=edited([('sddre/solver_options', {'no_such_key': 1})]))
 case('unknown integrator name (scenario)', 'regulation', ['--scenario', S],
      '/integrator: unknown integrator "euler"; valid choices: cvode, rk4', scenario=edited([('integrator', 'euler')]))
 
@@ -163,7 +177,8 @@ for binary in ['riccati_accuracy', 'integrator_study', 'closed_loop_matrix']:
     case('unknown flag', binary, ['--no-such-flag'], 'The following argument was not expected: --no-such-flag')
     case('--out is an existing file', binary, ['--out', '@TMP@/a_file'], 'exists and is not a directory',
          files={'a_file': 'x\n'})
-case('unknown solver name (flag)', 'riccati_accuracy', ['--solver', 'euler'], '--solver: euler not in {')
+case('unknown solver name (flag)', 'riccati_accuracy', ['--solver', 'euler'],
+     '--solver: unknown riccati solver "euler"; valid choices:')
 case('unknown solver name (flag)', 'closed_loop_matrix', ['--solver', 'euler'],
      '--solver: unknown riccati solver "euler"; valid choices:')
 case('unknown integrator name (flag)', 'closed_loop_matrix', ['--integrator', 'euler'],
@@ -175,7 +190,10 @@ case('not a number', 'closed_loop_matrix', ['--gain-samples', 'many'], '--gain-s
 args, files = riccati([], replace={'--A': None})
 case('required flag missing', 'riccati_solve', args, '--A is required', files)
 args, files = riccati([], solver='euler')
-case('unknown solver name (flag)', 'riccati_solve', args, '--solver: unknown riccati solver \'euler\'; valid choices:', files)
+case('unknown solver name (flag)', 'riccati_solve', args, '--solver: unknown riccati solver "euler"; valid choices:', files)
+args, files = riccati(['--solver-option', 'max_subintervals=10'])
+case('unknown solver option (flag)', 'riccati_solve', args,
+     '--solver-option: solver option max_subintervals=10: riccati solver "backward-rk4" has no option', files)
 args, files = riccati([], horizon=None)
 case('missing --horizon', 'riccati_solve', args, '--horizon is required for the finite-horizon solver', files)
 for value, excerpt in [('-1', 'got -1'), ('nan', 'got nan'), ('inf', 'got inf')]:
@@ -301,6 +319,7 @@ def run_case(bin_dir, cls, binary, args, files, scenario, excerpt, setup):
             problems.append('stderr lacks %r:\n%s' % (excerpt, proc.stderr))
         message = lines[0] if lines else proc.stderr.strip().splitlines()[0] if proc.stderr.strip() else ''
         message = message.replace(tmp, '<tmp>').replace(SOURCE, '<src>')
+        message = REGISTRY_LISTING.sub(r'\1<registered names>', message)
         if len(message) > 220:
             message = message[:217] + '...'
         shown = ' '.join(['--out <tmp>/out'] if binary in EXPERIMENTS_WITH_OUT_DIR and '--out' not in args else [])
@@ -310,6 +329,12 @@ def run_case(bin_dir, cls, binary, args, files, scenario, excerpt, setup):
                                                    message.replace('|', '\\|').replace('`', "'"))
         return row, problems
 
+
+# A registry's list of valid names is shown as <registered names>, so that
+# registering a solver, integrator or controller leaves the table unchanged
+# (the binaries still print the whole list; the cases' excerpts check its start).
+REGISTRY_LISTING = re.compile(r'(unknown (?:riccati solver|integrator|controller) "[^"]*"'
+                              r'(?: \(did you mean "[^"]*"\?\))?; valid choices: )[a-z0-9, -]*[a-z0-9]')
 
 HEADER = """# Bad input: every class tried, and what it gets
 
@@ -324,7 +349,8 @@ r = 1. Campaign cases (`monte_carlo`) edit `experiments/campaigns/standard.json`
 cases "after ..." first run a tiny campaign for real (flown with `pd`, 0.05 s)
 to have a journal or a shard to resume or merge, and nothing below `<tmp>`
 may change after that. `<tmp>` is a fresh temporary directory, `<scenario>`
-the edited scenario or campaign.
+the edited scenario or campaign. `<registered names>` stands for the list of
+every registered solver, integrator or controller name, which the binaries print.
 
 | class of bad input | binary | arguments | exit | message (excerpt: the line naming the problem) |
 | --- | --- | --- | --- | --- |
@@ -358,7 +384,8 @@ def main():
             import difflib
             sys.stdout.writelines(difflib.unified_diff(committed.splitlines(True), table.splitlines(True),
                                                        a.check, 'this run'))
-            failures.append('%s differs from what the binaries answer (regenerate with --write)' % a.check)
+            failures.append('%s differs from what the binaries answer; regenerate it with: python3 %s --bin %s '
+                            '--write %s' % (a.check, os.path.relpath(__file__), a.bin, a.check))
     for f in failures:
         print('FAIL: ' + f)
     print('%d cases, %d failures' % (len(rows), len(failures)))

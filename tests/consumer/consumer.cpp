@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp>
 
+// README-EXAMPLE-BEGIN (README.md shows this block; the readme_example test compares)
+#include <solvers/riccati/solver_registry.hpp>
 namespace qr = qsddre::riccati;
 
 class EulerBackwardSolver final : public qr::DynamicRiccatiSolver {
@@ -24,10 +26,16 @@ class EulerBackwardSolver final : public qr::DynamicRiccatiSolver {
   }
 };
 
+void register_solver() {  // in a plugin: the body of QSDDRE_PLUGIN("my-plugin") { ... }
+  qr::riccati_solver_registry().add(
+      "consumer-euler", "explicit Euler, for the package test",
+      [](const qr::RiccatiSolverOptions&) { return std::make_unique<EulerBackwardSolver>(); });
+}
+// README-EXAMPLE-END
+
 int main() {
-  auto& registry = qr::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
-  registry.add("consumer-euler", "explicit Euler, for the package test",
-               [](const qr::RiccatiSolverOptions&) { return std::make_unique<EulerBackwardSolver>(); });
+  register_solver();
+  auto& registry = qr::riccati_solver_registry();
   bool listed = false;
   for (const auto& n : registry.names()) listed = listed || n == "consumer-euler";
   if (!listed) {
@@ -46,7 +54,7 @@ int main() {
   qr::DynamicProblem problem{Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
                              Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, rr),
                              Eigen::MatrixXd::Constant(1, 1, f)};
-  auto solver = registry.create("consumer-euler");
+  auto solver = registry.create<qr::DynamicRiccatiSolver>("consumer-euler");
   const auto result = solver->solve(problem, tau);
   // Explicit Euler with h = 5e-6 has a global error of order h * |k''| ~ 1e-5.
   const double error = std::abs(result.K(0, 0) - k_exact);

@@ -10,6 +10,7 @@
 #include "experiments/core/flight.hpp"
 #include "models/control/controller_registry.hpp"
 #include "models/control/sddre_controller.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/fault_injection_solver.hpp"
 
 namespace qsddre::experiments {
@@ -23,12 +24,14 @@ using riccati::SubsystemRiccatiSolver;
 /// Registers "test-faults-<first>-<count>": lyapunov-negative failing calls first .. first + count - 1.
 std::string faulty_solver(long first, long count) {
   const std::string name = "test-faults-" + std::to_string(first) + "-" + std::to_string(count);
-  auto& registry = riccati::riccati_solver_registry<6, 3>();
+  auto& registry = riccati::riccati_solver_registry();
   if (!registry.contains(name))
-    registry.add(name, "test: lyapunov-negative with injected failures", [first, count](const RiccatiSolverOptions& o) {
-      return std::make_unique<FaultInjectionSolver<6, 3>>(
-          riccati::riccati_solver_registry<6, 3>().create("lyapunov-negative", o), FaultSchedule::range(first, count));
-    });
+    registry.add_template<FaultInjectionSolver>(
+        name, "test: lyapunov-negative with injected failures", [first, count]<class S>(const RiccatiSolverOptions& o) {
+          using Inner = typename S::Base;  // FiniteHorizonRiccatiSolver of S's size
+          return std::make_unique<S>(riccati::riccati_solver_registry().create<Inner>("lyapunov-negative", o),
+                                     FaultSchedule::range(first, count));
+        });
   return name;
 }
 
@@ -51,12 +54,12 @@ riccati::SubsystemProblem problem() {
 }
 
 TEST(FaultInjectionSolver, FailsExactlyTheScheduledCallsAndPassesTheOthersThrough) {
-  auto& registry = riccati::riccati_solver_registry<6, 3>();
+  auto& registry = riccati::riccati_solver_registry();
   FaultSchedule schedule;
   schedule.failing_calls = {3, 1};
   schedule.status = riccati::RiccatiStatus::ExponentialOverflow;
-  FaultInjectionSolver<6, 3> faulty(registry.create("lyapunov-negative"), schedule);
-  auto reference = registry.create("lyapunov-negative");
+  FaultInjectionSolver<6, 3> faulty(registry.create<riccati::SubsystemRiccatiSolver>("lyapunov-negative"), schedule);
+  auto reference = registry.create<riccati::SubsystemRiccatiSolver>("lyapunov-negative");
   const auto p = problem();
   for (int round = 0; round < 2; ++round) {  // reset() restarts the call count
     for (long call = 0; call < 5; ++call) {
@@ -79,9 +82,9 @@ TEST(FaultInjectionSolver, FailsExactlyTheScheduledCallsAndPassesTheOthersThroug
   EXPECT_EQ(faulty.counters().failures, 4);
   using Faulty = FaultInjectionSolver<6, 3>;
   EXPECT_THROW(Faulty(nullptr, schedule), std::invalid_argument);
-  EXPECT_THROW(
-      Faulty(registry.create("lyapunov-negative"), FaultSchedule::range(0, 1, riccati::RiccatiStatus::Success)),
-      std::invalid_argument);
+  EXPECT_THROW(Faulty(registry.create<riccati::SubsystemRiccatiSolver>("lyapunov-negative"),
+                      FaultSchedule::range(0, 1, riccati::RiccatiStatus::Success)),
+               std::invalid_argument);
 }
 
 // The command depends on t only through K(tf - t) (no pitch override), so at

@@ -10,6 +10,7 @@
 
 #include "experiments/core/flight.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 namespace rc = qsddre::riccati;
@@ -51,7 +52,7 @@ TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
   const qe::FlightOutcome reference = qe::fly(s, "sddre");
   ASSERT_EQ(reference.status, qe::RunStatus::Completed) << reference.message;
   ASSERT_EQ(reference.solver_failures, 0);
-  for (const auto& solver : qsddre::riccati::riccati_solver_registry<6, 3>().names()) {
+  for (const auto& solver : qsddre::riccati::riccati_solver_registry().names()) {
     if (solver == "steady-state") continue;  // not a finite-horizon solver: it is the "sdre" controller
     s.controller.translation_solver = s.controller.orientation_solver = solver;
     const qe::FlightOutcome f = qe::fly(s, "sddre");

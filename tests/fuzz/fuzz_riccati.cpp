@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/fuzz/fuzz_entry_points.hpp"
 
 namespace qsddre::fuzz {
@@ -126,11 +127,11 @@ int fuzz_riccati(const std::uint8_t* data, std::size_t size) {
   shifted.A.diagonal().array() += in.next_double();
 
   static const riccati::RiccatiSolverOptions options = fuzz_options();
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto& registry = riccati::riccati_solver_registry();
   static const std::set<std::string> skipped = skipped_solvers();
   for (const auto& name : registry.names()) {
     if (skipped.count(name) != 0) continue;
-    const auto solver = registry.create(name, options);
+    const auto solver = registry.create<riccati::DynamicRiccatiSolver>(name, options);
     const std::string what = name + ": success status carries a finite n x n K";
     for (const auto& [p, tau] :
          {std::pair{&problem, horizon_s}, std::pair{&problem, 0.5 * horizon_s}, std::pair{&shifted, horizon_s}}) {

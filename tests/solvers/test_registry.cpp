@@ -33,11 +33,23 @@ TEST(Registry, NamesAreSortedAndRoundTrip) {
 TEST(Registry, UnknownNameListsValidChoices) {
   const auto r = make_registry();
   try {
-    (void)r.create("beta");
+    (void)r.create("gamma");
     FAIL() << "expected UnknownNameError";
   } catch (const qsddre::UnknownNameError& e) {
-    EXPECT_STREQ(e.what(), "unknown widget 'beta'; valid choices: alpha, mid, zeta");
+    EXPECT_STREQ(e.what(), "unknown widget \"gamma\"; valid choices: alpha, mid, zeta");
   }
+}
+
+TEST(Registry, UnknownNameSuggestsTheNearestOne) {
+  const auto r = make_registry();
+  // "alpa": one insertion from alpha; "mod": one substitution from mid; "zetta": one deletion from zeta
+  EXPECT_EQ(r.nearest_name("alpa"), "alpha");
+  EXPECT_EQ(r.nearest_name("mod"), "mid");
+  EXPECT_EQ(r.nearest_name("zetta"), "zeta");
+  EXPECT_EQ(r.nearest_name("completely-different"), "");
+  EXPECT_EQ(r.nearest_name(""), "");
+  EXPECT_EQ(r.unknown_name_message("alpa"),
+            "unknown widget \"alpa\" (did you mean \"alpha\"?); valid choices: alpha, mid, zeta");
 }
 
 TEST(Registry, DuplicateAndEmptyNamesAreRejected) {

@@ -7,6 +7,7 @@
 
 #include "experiments/study/quadrotor_problems.hpp"
 #include "experiments/study/riccati_accuracy.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 
@@ -22,7 +23,7 @@ const std::vector<qe::AccuracyRow>& study_rows() {
     std::vector<qe::StudyProblem> problems{qe::scalar_problem()};
     // The quick set: regulation at 1 s, the Cobra at its peak pitch (flown).
     for (auto& p : qe::flown_quadrotor_problems(true)) problems.push_back(std::move(p));
-    return qe::run_accuracy_study(problems, qsddre::riccati::riccati_solver_registry<-1, -1>().names(), horizons());
+    return qe::run_accuracy_study(problems, qsddre::riccati::riccati_solver_registry().names(), horizons());
   }();
   return rows;
 }
@@ -79,7 +80,7 @@ TEST(RiccatiAccuracyClaims, BackwardIntegrationAgreesWithReferenceToItsTolerance
     EXPECT_LE(r.relative_error, 1e-6) << r.solver << " on " << r.problem << " at " << r.horizon_s << " s";
   }
   std::size_t registered = 0;
-  for (const auto& name : qsddre::riccati::riccati_solver_registry<-1, -1>().names())
+  for (const auto& name : qsddre::riccati::riccati_solver_registry().names())
     registered += name.rfind("backward-", 0) == 0 ? 1 : 0;
   EXPECT_EQ(successes_to_10_s.size(), registered);
   EXPECT_GE(registered, 2u);  // backward-rk4, backward-cvode

@@ -12,6 +12,7 @@
 
 #include "solvers/ode/integrator.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace fs = std::filesystem;
 
@@ -74,7 +75,7 @@ TEST(StudyOutputs, RiccatiAccuracyCoversEverySolver) {
   const Csv table = read_csv(out / "table.csv");
   expect_columns(table,
                  {"solver", "problem", "horizon_s", "relative_error", "status", "symmetric", "positive_definite"});
-  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<-1, -1>().names()));
+  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry().names()));
   expect_columns(read_csv(out / "summary.csv"),
                  {"solver", "problem", "max_accurate_horizon_s", "first_failure", "first_failure_horizon_s",
                   "predicted_breakdown_horizon_s", "predicted_mechanism", "prediction_brackets"});
@@ -133,7 +134,7 @@ TEST(StudyOutputs, ClosedLoopMatrixCoversEverySolverAndIntegrator) {
   expect_columns(table,
                  {"scenario", "solver", "integrator", "position_error_mm", "energy", "max_orientation_gain_difference",
                   "solver_failures", "solver_fallbacks", "wall_time_per_simulated_s"});
-  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry<6, 3>().names()));
+  EXPECT_EQ(table.column("solver"), as_set(qsddre::riccati::riccati_solver_registry().names()));
   EXPECT_EQ(table.column("integrator"), as_set(qsddre::ode::integrator_registry().names()));
   EXPECT_EQ(table.column("scenario"), (std::set<std::string>{"cobra", "regulation"}));
 

@@ -15,7 +15,8 @@
 // Not a built-in registry entry: it needs a wrapped solver and a schedule,
 // which the registry's RiccatiSolverOptions cannot carry without adding
 // test-only fields to every solver's options. A test (or a user) registers it
-// under a name of its own with riccati_solver_registry<6, 3>().add(...), and
+// under a name of its own with riccati_solver_registry().add_template<
+// FaultInjectionSolver>(...) (both sizes), and
 // the controller picks it by that name like any other solver.
 
 #include <memory>

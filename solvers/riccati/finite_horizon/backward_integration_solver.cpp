@@ -9,44 +9,52 @@
 namespace qsddre::riccati {
 namespace {
 
-ode::IntegratorOptions integrator_options(BackwardIntegrator kind, const RiccatiSolverOptions& o, bool comparison) {
+ode::IntegratorOptions preset(BackwardIntegrator kind, const RiccatiSolverOptions& o) {
   ode::IntegratorOptions io;
-  io.max_steps = o.max_integration_steps;  // beyond it TooMuchWork (IntegratorFailure)
   if (kind == BackwardIntegrator::Rk4) {
-    io.max_step_s = comparison ? 2.0 * o.max_step_s : o.max_step_s;
+    io.max_step_s = o.max_step_s;
   } else {
     io.max_step_s = 0.0;  // CVODE chooses its steps
     io.cvode_method = ode::CvodeMethod::Bdf;
-    const double loosen = comparison ? 10.0 : 1.0;
-    io.relative_tolerance = loosen * o.relative_tolerance;
-    io.absolute_tolerance = loosen * o.absolute_tolerance;
+    io.relative_tolerance = o.relative_tolerance;
+    io.absolute_tolerance = o.absolute_tolerance;
   }
   return io;
 }
 
-const char* integrator_name(BackwardIntegrator kind) {
-  return kind == BackwardIntegrator::Rk4 ? "rk4" : "cvode";
+/// The comparison run's options: twice the step, ten times the tolerances.
+ode::IntegratorOptions loosened(ode::IntegratorOptions io) {
+  io.max_step_s *= 2.0;
+  io.relative_tolerance *= 10.0;
+  io.absolute_tolerance *= 10.0;
+  return io;
 }
 
 }  // namespace
 
 template <int N, int M>
-BackwardIntegrationSolver<N, M>::BackwardIntegrationSolver(BackwardIntegrator kind, const RiccatiSolverOptions& options)
-    : kind_(kind),
-      options_(options),
-      answer_integrator_(
-          ode::integrator_registry().create(integrator_name(kind), integrator_options(kind, options, false))),
-      comparison_integrator_(
-          ode::integrator_registry().create(integrator_name(kind), integrator_options(kind, options, true))),
-      // rk4: two halves of the horizon with steps <= h, so the comparison run
-      // (one piece, steps <= 2h) has exactly half as many steps.
-      answer_pieces_(kind == BackwardIntegrator::Rk4 ? 2 : 1) {
+BackwardIntegrationSolver<N, M>::BackwardIntegrationSolver(std::string name, const std::string& integrator,
+                                                           ode::IntegratorOptions integrator_options,
+                                                           const RiccatiSolverOptions& options)
+    : name_(std::move(name)), options_(options), integrator_options_(integrator_options) {
+  integrator_options_.max_steps = options.max_integration_steps;  // beyond it TooMuchWork (IntegratorFailure)
+  answer_integrator_ = ode::integrator_registry().create(integrator, integrator_options_);
+  comparison_integrator_ = ode::integrator_registry().create(integrator, loosened(integrator_options_));
+  order_ = answer_integrator_->order();
+  // Fixed step: two halves of the horizon with steps <= h, so the comparison
+  // run (one piece, steps <= 2h) has exactly half as many steps.
+  answer_pieces_ = order_ > 0 ? 2 : 1;
   if (N != Eigen::Dynamic) resize(N);
 }
 
 template <int N, int M>
+BackwardIntegrationSolver<N, M>::BackwardIntegrationSolver(BackwardIntegrator kind, const RiccatiSolverOptions& options)
+    : BackwardIntegrationSolver(kind == BackwardIntegrator::Rk4 ? "backward-rk4" : "backward-cvode",
+                                kind == BackwardIntegrator::Rk4 ? "rk4" : "cvode", preset(kind, options), options) {}
+
+template <int N, int M>
 std::string_view BackwardIntegrationSolver<N, M>::name() const {
-  return kind_ == BackwardIntegrator::Rk4 ? "backward-rk4" : "backward-cvode";
+  return name_;
 }
 
 template <int N, int M>
@@ -96,9 +104,9 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
     result.status = RiccatiStatus::IntegratorFailure;
     result.message = std::string(name()) + ": integrating the DRE over horizon_s = " + std::to_string(horizon_s) +
                      " failed (" + std::string(ode::to_string(answer.status)) + "): " + answer.message +
-                     (kind_ == BackwardIntegrator::Rk4 ? "; max_step_s = " + std::to_string(options_.max_step_s) +
-                                                             " may be too long for this problem"
-                                                       : std::string());
+                     (order_ > 0 ? "; max_step_s = " + std::to_string(integrator_options_.max_step_s) +
+                                       " may be too long for this problem"
+                                 : std::string());
     return;
   }
   RiccatiOde<N>::unpack(answer_state_, result.K);
@@ -109,8 +117,7 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
   os.precision(3);
   if (!comparison.ok()) {
     result.status = RiccatiStatus::InaccurateResult;
-    os << name() << ": cannot vouch for K: the comparison run ("
-       << (kind_ == BackwardIntegrator::Rk4 ? "2 x max_step_s" : "10 x tolerances")
+    os << name() << ": cannot vouch for K: the comparison run (" << (order_ > 0 ? "2 x max_step_s" : "10 x tolerances")
        << ") failed: " << comparison.message;
     result.message = os.str();
     return;
@@ -120,10 +127,10 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
   // cvode: err(tight) <= diff / (rho - 1) when the 10x looser run is rho >= 2
   // times less accurate: the difference itself.
   double scale = 1.0;
-  if (kind_ == BackwardIntegrator::Rk4 && comparison.stats.steps > 0) {
-    // Richardson: err(h) = C h^4, err(2h) ~ C (r h)^4 with r = step ratio (2).
+  if (order_ > 0 && comparison.stats.steps > 0) {
+    // Richardson: err(h) = C h^p, err(2h) ~ C (r h)^p with r = step ratio (2).
     const double r = static_cast<double>(answer.stats.steps) / static_cast<double>(comparison.stats.steps);
-    if (r > 1.0) scale = 1.0 / (std::pow(r, 4) - 1.0);
+    if (r > 1.0) scale = 1.0 / (std::pow(r, order_) - 1.0);
   }
   const double k_norm = result.K.norm();
   const double estimate =
@@ -133,10 +140,10 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
     result.status = RiccatiStatus::InaccurateResult;
     os << name() << ": estimated relative error of K " << estimate << " exceeds max_error_estimate "
        << options_.max_error_estimate << " (horizon_s = " << horizon_s << ", " << answer.stats.steps << " steps";
-    if (kind_ == BackwardIntegrator::Rk4)
-      os << " of at most max_step_s = " << options_.max_step_s << " s; decrease max_step_s)";
+    if (order_ > 0)
+      os << " of at most max_step_s = " << integrator_options_.max_step_s << " s; decrease max_step_s)";
     else
-      os << " at rtol = " << options_.relative_tolerance << "; tighten the tolerances)";
+      os << " at rtol = " << integrator_options_.relative_tolerance << "; tighten the tolerances)";
     result.message = os.str();
   }
 }

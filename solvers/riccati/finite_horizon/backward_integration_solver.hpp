@@ -2,10 +2,14 @@
 // `backward-rk4` and `backward-cvode`: the DRE (paper Eq. 15) integrated from
 // tf back to t, i.e. forward in tau = tf - t from P(0) = F to the horizon, as
 // an OdeSystem on the packed upper triangle (riccati_ode.hpp), by a registered
-// integrator (solvers/ode).
+// integrator (solvers/ode), named with its options: any registered
+// integrator, a plugin's included, makes a backward-integration solver
+// (BackwardIntegrationSolver(name, integrator, integrator_options, options)).
 //
 // Each vouches for its answer with a second, cheaper run that it compares to
-// (diagnostics.error_estimate, relative to ||K||_F):
+// (diagnostics.error_estimate, relative to ||K||_F). A fixed-step integrator
+// (Integrator::order() = p > 0) is compared by step doubling, an adaptive one
+// (order() = 0) by tolerance proportionality; for the built-ins:
 //   backward-rk4    step doubling: the answer uses steps h <= max_step_s (the
 //                   horizon in two halves of ceil(horizon / (2 max_step_s))
 //                   equal steps each), the comparison run steps of 2h; for a
@@ -39,6 +43,8 @@
 
 namespace qsddre::riccati {
 
+/// The two built-in presets: rk4 with steps <= options.max_step_s, CVODE BDF
+/// with options.relative_tolerance / absolute_tolerance.
 enum class BackwardIntegrator { Rk4, Cvode };
 
 template <int N, int M>
@@ -49,6 +55,13 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   using typename Base::Result;
   using MatN = Eigen::Matrix<double, N, N>;
 
+  /// Integrates with the registered integrator `integrator` made with
+  /// `integrator_options` (max_steps is options.max_integration_steps); the
+  /// comparison run uses 2 max_step_s and 10 x its tolerances. Reports
+  /// itself as `name`. Throws UnknownNameError for an unknown integrator.
+  BackwardIntegrationSolver(std::string name, const std::string& integrator, ode::IntegratorOptions integrator_options,
+                            const RiccatiSolverOptions& options);
+  /// backward-rk4 / backward-cvode.
   BackwardIntegrationSolver(BackwardIntegrator integrator, const RiccatiSolverOptions& options);
   [[nodiscard]] std::string_view name() const override;
 
@@ -60,10 +73,12 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   /// Integrates state from tau = 0 to horizon_s in `pieces` equal calls.
   ode::IntegrationResult run(ode::Integrator& integrator, double horizon_s, int pieces, Eigen::VectorXd& state);
 
-  BackwardIntegrator kind_;
+  std::string name_;
   RiccatiSolverOptions options_;
+  ode::IntegratorOptions integrator_options_;
   std::unique_ptr<ode::Integrator> answer_integrator_;
   std::unique_ptr<ode::Integrator> comparison_integrator_;
+  int order_;  ///< the integrator's (0: adaptive)
   int answer_pieces_;
   RiccatiOde<N> ode_;
   InputCoupling<N, M> coupling_;

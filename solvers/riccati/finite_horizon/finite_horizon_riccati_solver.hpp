@@ -12,16 +12,17 @@
 // Shape: one public non-virtual entry point solve() that validates the problem
 // once and calls the protected virtual do_solve(). Two instantiations are
 // compiled: Dynamic x Dynamic (any n, m) and 6 x 3 (the quadrotor subsystems,
-// allocation-free). Numerical outcomes are statuses; a solver never returns a
+// allocation-free); solvers are registered by name in solver_registry.hpp,
+// once for both sizes. Numerical outcomes are statuses; a solver never returns a
 // non-finite K with a success status.
 
 #include <Eigen/Core>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
 
-#include "solvers/common/registry.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
 
 namespace qsddre::riccati {
@@ -119,6 +120,10 @@ struct RiccatiSolverOptions {
   /// 2n x 2n product and an n x n LU); a horizon that needs more is
   /// NotConverged (too much work) instead of running on.
   long max_subintervals = 10'000'000;
+  /// Options a solver declared beyond the fields above (an outside solver's
+  /// own), key -> value text as given (--solver-option KEY=VALUE, a
+  /// scenario's solver_options); see solver_options.hpp.
+  std::map<std::string, std::string, std::less<>> extra;
 };
 
 template <int N, int M>
@@ -161,13 +166,6 @@ class FiniteHorizonRiccatiSolver {
 template <int N, int M>
 bool validate_problem(const RiccatiProblem<N, M>& problem, double horizon_s, RiccatiResult<N>& result);
 
-template <int N, int M>
-using RiccatiSolverRegistry = Registry<FiniteHorizonRiccatiSolver<N, M>, RiccatiSolverOptions>;
-
-/// The registry with every built-in solver already added; add() your own.
-template <int N, int M>
-RiccatiSolverRegistry<N, M>& riccati_solver_registry();
-
 using DynamicRiccatiSolver = FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 using SubsystemRiccatiSolver = FiniteHorizonRiccatiSolver<6, 3>;  ///< quadrotor subsystems
 using DynamicProblem = RiccatiProblem<Eigen::Dynamic, Eigen::Dynamic>;
@@ -175,8 +173,6 @@ using SubsystemProblem = RiccatiProblem<6, 3>;
 
 extern template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class FiniteHorizonRiccatiSolver<6, 3>;
-extern template RiccatiSolverRegistry<Eigen::Dynamic, Eigen::Dynamic>& riccati_solver_registry();
-extern template RiccatiSolverRegistry<6, 3>& riccati_solver_registry();
 extern template bool validate_problem(const DynamicProblem&, double, RiccatiResult<Eigen::Dynamic>&);
 extern template bool validate_problem(const SubsystemProblem&, double, RiccatiResult<6>&);
 

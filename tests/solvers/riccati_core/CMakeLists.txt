@@ -2,7 +2,12 @@
 # registered finite-horizon solver inherits.
 qsddre_add_test(test_riccati_care SOURCES test_care.cpp test_care_decoupling.cpp test_lyapunov_expm.cpp test_small_inverse.cpp test_small_least_squares.cpp LIBS qsddre_test_support)
 qsddre_add_test(test_matrix_exponential SOURCES test_matrix_exponential.cpp LIBS qsddre_test_support)
-qsddre_add_test(test_riccati_solvers SOURCES test_finite_horizon_suite.cpp test_closed_form.cpp test_kernel_status.cpp LIBS qsddre_test_support)
+qsddre_add_test(test_riccati_registry SOURCES test_solver_registry.cpp LIBS qsddre_test_support)
+qsddre_add_test(test_riccati_solvers PLUGINS SOURCES test_finite_horizon_suite.cpp test_closed_form.cpp test_kernel_status.cpp LIBS qsddre_test_support)
+# The generic checks for an outside solver: QSDDRE_PLUGIN_PATH=libmine.so qsddre_solver_checks
+# (solvers/riccati/README.md). OPTIONAL: a tree built only in part still installs.
+install(PROGRAMS $<TARGET_FILE:test_riccati_solvers> DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME qsddre_solver_checks
+  OPTIONAL)
 
 # SLICOT is a test-only dependency (Fortran static library).
 find_library(QSDDRE_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)

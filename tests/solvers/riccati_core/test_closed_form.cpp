@@ -8,6 +8,7 @@
 
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/support/quadrotor_problems.hpp"
 
@@ -22,10 +23,10 @@ std::unique_ptr<rc::SubsystemRiccatiSolver> make6(const std::string& name, rc::W
   rc::RiccatiSolverOptions options;
   options.warm_start = warm;
   options.care_method = method;
-  return rc::riccati_solver_registry<6, 3>().create(name, options);
+  return rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, options);
 }
 std::unique_ptr<rc::DynamicRiccatiSolver> make_dynamic(const std::string& name) {
-  return rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name);
+  return rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name);
 }
 
 TEST(ClosedForm, NewtonWarmStartAlongTrajectoryEqualsCold) {
@@ -266,7 +267,7 @@ TEST(ClosedForm, OverflowingInputWeightIsAStatusForEveryCareMethod) {
     rc::RiccatiSolverOptions options;
     options.care_method = method;
     for (const char* name : {"lyapunov-negative", "lyapunov-positive", "steady-state"}) {
-      auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name, options);
+      auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name, options);
       const auto r = solver->solve(p, 1.0);
       EXPECT_EQ(r.status, RiccatiStatus::NonFiniteIntermediate) << name << ": " << r.message;
       EXPECT_NE(r.message.find("S = B R^-1 B^T overflowed"), std::string::npos) << name << ": " << r.message;

@@ -11,6 +11,7 @@
 
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/common/eigen_matchers.hpp"
 #include "tests/support/quadrotor_problems.hpp"
 
@@ -100,7 +101,7 @@ DynamicProblem scalar_problem(double a, double b, double q, double r, double f) 
 class EverySolver : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<rc::DynamicRiccatiSolver> make() const {
-    return rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(GetParam());
+    return rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(GetParam());
   }
   const std::string& name() const { return GetParam(); }
 };
@@ -114,7 +115,7 @@ TEST_P(EverySolver, TerminalConditionSymmetryDefiniteness) {
   // forms ignore the option.
   rc::RiccatiSolverOptions tight;
   tight.relative_tolerance = 1e-12;
-  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name(), tight);
+  auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name(), tight);
   for (const auto& p : {qsddre::testing::to_dynamic(qsddre::testing::translation_problem()),
                         qsddre::testing::to_dynamic(qsddre::testing::orientation_hover())}) {
     const auto r0 = solver->solve(p, 0.0);
@@ -185,7 +186,7 @@ TEST_P(EverySolver, ScalarAnalyticSolution) {
   accurate.relative_tolerance = 1e-14;
   accurate.absolute_tolerance = 1e-16;
   accurate.max_step_s = 1e-4;
-  auto solver = rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(name(), accurate);
+  auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name(), accurate);
   // Unstable, stable and neutral scalar plants; F above and below k+.
   for (auto [a, b, q, r, f] : {std::tuple{1.0, 1.0, 1.0, 1.0, 2.0}, std::tuple{-0.5, 2.0, 3.0, 0.5, 0.0},
                                std::tuple{0.0, 1.0, 0.2, 1.0, 20.0}}) {
@@ -229,7 +230,7 @@ TEST_P(EverySolver, QuadrotorSubsystemsAgreeWithFineRk4Reference) {
 
 TEST_P(EverySolver, FixedSizePathAgreesWithDynamic) {
   auto dynamic_solver = make();
-  auto fixed_solver = rc::riccati_solver_registry<6, 3>().create(name());
+  auto fixed_solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name());
   for (const auto& p : {qsddre::testing::translation_problem(), qsddre::testing::orientation_along_trajectory(1.1)}) {
     for (double tau : {0.0, 0.1, 1.0, 10.0}) {
       const auto rf = fixed_solver->solve(p, tau);
@@ -313,8 +314,7 @@ TEST_P(EverySolver, ValidationMemoryChecksEveryChangedProblem) {
   EXPECT_EQ(solver->solve(p, 0.5).status, RiccatiStatus::DimensionMismatch);
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, EverySolver,
-                         ::testing::ValuesIn(rc::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().names()),
+INSTANTIATE_TEST_SUITE_P(Registered, EverySolver, ::testing::ValuesIn(rc::riccati_solver_registry().names()),
                          [](const auto& info) {
                            std::string s = info.param;
                            for (char& c : s)

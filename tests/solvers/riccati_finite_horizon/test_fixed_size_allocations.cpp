@@ -10,6 +10,7 @@
 
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/quadrotor_problems.hpp"
 
 namespace {
@@ -49,7 +50,7 @@ long allocations_of_one_solve(qsddre::riccati::SubsystemRiccatiSolver& solver,
 TEST(FixedSizeAllocations, RiccatiSolversDoNotAllocatePerCall) {
   const auto orientation = qsddre::testing::orientation_along_trajectory(0.37);
   for (const char* name : {"backward-cvode", "backward-rk4", "state-transition", "state-transition-stepped"}) {
-    auto solver = qsddre::riccati::riccati_solver_registry<6, 3>().create(name);
+    auto solver = qsddre::riccati::riccati_solver_registry().create<qsddre::riccati::SubsystemRiccatiSolver>(name);
     EXPECT_EQ(allocations_of_one_solve(*solver, orientation, 0.5), 0) << name;
   }
 }

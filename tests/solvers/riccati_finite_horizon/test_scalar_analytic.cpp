@@ -1,8 +1,10 @@
 // Backward integration and Davison–Maki against the scalar DRE's closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "solvers/riccati/finite_horizon/backward_integration_solver.hpp"
 #include "solvers/riccati/finite_horizon/riccati_ode.hpp"
@@ -69,6 +71,65 @@ TEST(ScalarAnalytic, BackwardRk4To1e12AtAFineStep) {
       EXPECT_LE(relative_error(r.K(0, 0), c.exact(tau)), 1e-12) << "a=" << c.a << " tau=" << tau;
     }
   }
+}
+
+// Explicit Euler (order 1), registered for the test below like an outside
+// integrator would be: the backward solver takes it by name.
+class ExplicitEuler final : public ode::Integrator {
+ public:
+  explicit ExplicitEuler(const ode::IntegratorOptions& o) : h_(o.max_step_s) {}
+  std::string_view name() const override { return "test-explicit-euler"; }
+  int order() const override { return 1; }
+
+ protected:
+  ode::IntegrationResult do_integrate(const ode::OdeSystem& system, double t0, double t1,
+                                      Eigen::Ref<Eigen::VectorXd> x) override {
+    ode::IntegrationResult result;
+    const long steps = std::max(1L, static_cast<long>(std::ceil(std::abs(t1 - t0) / h_ - 1e-12)));
+    const double h = (t1 - t0) / static_cast<double>(steps);
+    Eigen::VectorXd dxdt(x.size());
+    for (long i = 0; i < steps; ++i) {
+      system.rhs(t0 + h * static_cast<double>(i), x, dxdt);
+      x += h * dxdt;
+    }
+    result.stats.steps = steps;
+    result.stats.rhs_evaluations = steps;
+    return result;
+  }
+
+ private:
+  double h_;
+};
+
+TEST(ScalarAnalytic, BackwardIntegrationTakesAnyRegisteredIntegratorByName) {
+  auto& integrators = ode::integrator_registry();
+  if (!integrators.contains("test-explicit-euler"))
+    integrators.add("test-explicit-euler", "explicit Euler, for this test",
+                    [](const ode::IntegratorOptions& o) { return std::make_unique<ExplicitEuler>(o); });
+  ode::IntegratorOptions step;
+  step.max_step_s = 1e-4;
+  RiccatiSolverOptions options;
+  options.max_error_estimate = 1.0;  // Euler is inaccurate: the test reads its estimate, not its status
+  BackwardIntegrationSolver<Dyn, Dyn> solver("backward-euler", "test-explicit-euler", step, options);
+  EXPECT_EQ(solver.name(), "backward-euler");
+  int transients = 0;
+  for (const auto& c : kScalarCases) {
+    for (double tau : {0.01, 0.1, 0.5}) {
+      const auto r = solver.solve(c.problem(), tau);
+      ASSERT_TRUE(r.ok()) << "tau " << tau << ": " << r.message;
+      const double error = relative_error(r.K(0, 0), c.exact(tau));
+      // Once converged to the CARE root Euler's error decays away (its fixed
+      // point is the root): the estimate is checked where the error is real.
+      if (error < 1e-10) continue;
+      ++transients;
+      // Step doubling with order 1 (Richardson: err(h) ~ ||K_h - K_2h|| / (2^1 - 1)): the estimate
+      // is the error to first order in h = 1e-4, so within a factor 2 of it.
+      EXPECT_GT(r.diagnostics.error_estimate, 0.5 * error) << "a=" << c.a << " tau=" << tau;
+      EXPECT_LT(r.diagnostics.error_estimate, 2.0 * error) << "a=" << c.a << " tau=" << tau;
+    }
+  }
+  EXPECT_GE(transients, 3);  // Euler at h = 1e-4 is visibly inexact on the transients
+  EXPECT_THROW((BackwardIntegrationSolver<Dyn, Dyn>("x", "no-such-integrator", step, options)), UnknownNameError);
 }
 
 TEST(ScalarAnalytic, BackwardRk4ErrorEstimateIsHonestAtACoarseStep) {
