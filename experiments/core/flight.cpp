@@ -7,7 +7,6 @@
 
 #include "experiments/core/table.hpp"
 #include "models/control/controller_registry.hpp"
-#include "models/control/sddre_controller.hpp"
 #include "models/quadrotor/euler_plant.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/quaternion_plant.hpp"
@@ -55,7 +54,7 @@ ClosedLoopOptions closed_loop_options(const Scenario& s) {
 FlightOutcome fly(const Scenario& s, const std::string& controller_name, const FlightConditions& conditions) {
   std::unique_ptr<control::Controller> controller =
       control::controller_registry().create(controller_name, s.controller);
-  const control::Controller* core = controller.get();  // counters are read from the unwrapped controller
+  const control::Controller* core = controller.get();  // stats are read from the unwrapped controller
   if (conditions.wrap_controller) controller = conditions.wrap_controller(std::move(controller));
   auto plant = make_plant(controller->plant_kind(), s, conditions);
   ClosedLoopOptions options = closed_loop_options(s);
@@ -75,16 +74,14 @@ FlightOutcome fly(const Scenario& s, const std::string& controller_name, const F
   out.stop_time_s = run.final_time_s;
   out.wall_time_s = std::chrono::duration<double>(stop - start).count();
   out.counters = run.counters;
-  if (const auto* sddre = dynamic_cast<const control::SddreController*>(core)) {
-    const control::SddreCounters c = sddre->counters();
-    out.translation_solves = c.translation;
-    out.orientation_solves = c.orientation;
-    out.solver_failures = c.translation.failures() + c.orientation.failures();
-    out.solver_warm_starts = c.translation.warm_starts + c.orientation.warm_starts;
-    out.solver_fallbacks = c.translation.fallbacks + c.orientation.fallbacks;
-    out.longest_solver_failure_streak = c.longest_failure_streak();
-    out.last_solver_failure = sddre->last_failure_message();
-  }
+  const control::ControllerStats stats = core->stats();
+  if (const auto* t = stats.find("translation")) out.translation_solves = *t;
+  if (const auto* o = stats.find("orientation")) out.orientation_solves = *o;
+  out.solver_failures = stats.solver_failures();
+  out.solver_warm_starts = stats.solver_warm_starts();
+  out.solver_fallbacks = stats.solver_fallbacks();
+  out.longest_solver_failure_streak = stats.longest_solver_failure_streak();
+  out.last_solver_failure = stats.last_solver_failure;
 
   // Derived columns and the metric samples.
   const TimeSeries& log = run.series;

@@ -33,10 +33,10 @@ struct FlightOutcome {
   double stop_time_s = 0.0;
   FlightMetrics metrics;
   double wall_time_s = 0.0;  ///< the closed-loop run only (construction excluded)
-  /// Riccati solves of each subsystem, by status (SDDRE controllers; empty otherwise)
+  /// Riccati solves of each subsystem, by status (Controller::stats(); empty when it reports none)
   riccati::RiccatiSolveStats translation_solves;
   riccati::RiccatiSolveStats orientation_solves;
-  long solver_failures = 0;  ///< Riccati failures of both subsystems (SDDRE controllers; 0 otherwise)
+  long solver_failures = 0;  ///< Riccati failures of every subsystem (Controller::stats(); 0 when none)
   long solver_warm_starts = 0;
   long solver_fallbacks = 0;
   long longest_solver_failure_streak = 0;  ///< consecutive failed steps of one subsystem

@@ -86,14 +86,16 @@ class NoisyStateController final : public control::Controller {
   [[nodiscard]] std::string_view solver_failure_limit_message() const override {
     return inner_->solver_failure_limit_message();
   }
+  [[nodiscard]] control::ControllerStats stats() const override { return inner_->stats(); }
   void reset() override {
     rng_ = Rng(seed_);
     inner_->reset();
   }
 
-  control::ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                  const control::Reference& reference,
-                                  Eigen::Ref<Eigen::VectorXd> diagnostics) override {
+ protected:
+  control::ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                     const control::Reference& reference,
+                                     Eigen::Ref<Eigen::VectorXd> diagnostics) override {
     namespace qs = quadrotor::quaternion_state;
     namespace es = quadrotor::euler_state;
     seen_ = state;

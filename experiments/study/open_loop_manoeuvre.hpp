@@ -17,9 +17,11 @@ class OpenLoopManoeuvre final : public control::Controller {
 
   [[nodiscard]] std::string_view name() const override { return "open-loop-manoeuvre"; }
   [[nodiscard]] control::PlantKind plant_kind() const override { return control::PlantKind::Quaternion; }
-  control::ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                  const control::Reference& reference,
-                                  Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ protected:
+  control::ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                     const control::Reference& reference,
+                                     Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
   double hover_thrust_n_;

@@ -2,6 +2,7 @@
 # and the controller registry.
 target_sources(qsddre_models PRIVATE
   cascade.cpp
+  controller.cpp
   controller_registry.cpp
   euler_baselines.cpp
   hover_controller.cpp

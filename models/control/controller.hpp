@@ -6,14 +6,24 @@
 // diagnostics it wants logged; compute() fills those in the same order.
 // Controller parameters are immutable during a run; caches live inside the
 // object, allocated at construction, so compute() does not allocate.
+//
+// Shape (the same as the Riccati solvers' and the integrators'): one public
+// non-virtual entry point compute() that checks the sizes once (the state has
+// the entries of plant_kind()'s layout, diagnostics one per
+// diagnostic_names() entry) and calls the protected virtual do_compute();
+// what the controller's solvers did over a run is read through the generic
+// stats() (per-subsystem Riccati solve records), not through the concrete
+// class.
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "models/quadrotor/plant_input.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solve_stats.hpp"
 
 namespace qsddre::control {
 
@@ -28,6 +38,24 @@ struct Reference {
   double yaw_rad = 0.0;  ///< psi_des of Eqs. (26)-(27)
 };
 
+/// What a controller's Riccati solvers did over a run (since reset()): one
+/// record per subsystem that solves ({"translation", ...}, {"orientation",
+/// ...} for the SDDRE cascade), and the message of the last failed solve.
+/// Empty for a controller that solves nothing.
+struct ControllerStats {
+  std::vector<std::pair<std::string, riccati::RiccatiSolveStats>> solves;
+  std::string last_solver_failure;
+
+  /// The record of `subsystem`, or nullptr when it has none.
+  [[nodiscard]] const riccati::RiccatiSolveStats* find(std::string_view subsystem) const;
+  /// Totals over the subsystems.
+  [[nodiscard]] long solver_failures() const;
+  [[nodiscard]] long solver_warm_starts() const;
+  [[nodiscard]] long solver_fallbacks() const;
+  /// The longest run of consecutive failed solves of any one subsystem.
+  [[nodiscard]] long longest_solver_failure_streak() const;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -35,16 +63,29 @@ class Controller {
   [[nodiscard]] virtual PlantKind plant_kind() const = 0;
   /// Names of the values compute() writes into `diagnostics`, in order.
   [[nodiscard]] virtual std::vector<std::string> diagnostic_names() const { return {}; }
-  /// state has 13 (Quaternion) or 12 (Euler) entries; diagnostics has
-  /// diagnostic_names().size() entries.
-  virtual ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
-                                 Eigen::Ref<Eigen::VectorXd> diagnostics) = 0;
+  /// The command at time t_s. state has the entries of plant_kind()'s layout
+  /// (13 quaternion, 12 Euler) and diagnostics one per diagnostic_names()
+  /// entry; std::invalid_argument naming the controller and both sizes
+  /// otherwise. Then do_compute().
+  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                         Eigen::Ref<Eigen::VectorXd> diagnostics);
   /// Forgets per-run state (warm starts, held gains, counters).
   virtual void reset() {}
   /// Non-empty once the controller's solver has failed beyond its limit
   /// (SDDRE: max_consecutive_solver_failures); the closed-loop runner then
   /// ends the run with status solver-failure-limit and this message.
   [[nodiscard]] virtual std::string_view solver_failure_limit_message() const { return {}; }
+  /// What the controller's solvers did since reset() (default: nothing).
+  [[nodiscard]] virtual ControllerStats stats() const { return {}; }
+
+ protected:
+  /// compute() with sizes checked: state.size() is the layout's,
+  /// diagnostics.size() == diagnostic_names().size().
+  virtual ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                    const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) = 0;
+
+ private:
+  Eigen::Index diagnostic_count_ = -1;  ///< diagnostic_names().size(), read at the first compute()
 };
 
 }  // namespace qsddre::control

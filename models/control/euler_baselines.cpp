@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include "models/control/cascade.hpp"
 #include "models/quadrotor/euler_plant.hpp"
@@ -20,8 +19,7 @@ struct EulerView {
   Eigen::Matrix3d rotation;
 };
 
-EulerView view(const Eigen::Ref<const Eigen::VectorXd>& state, const char* who) {
-  if (state.size() != es::kSize) throw std::invalid_argument(std::string(who) + ": state must have 12 entries");
+EulerView view(const Eigen::Ref<const Eigen::VectorXd>& state) {
   EulerView v;
   v.position = state.segment<3>(es::kPosition);
   v.eta = state.segment<3>(es::kEuler);
@@ -57,7 +55,7 @@ Eigen::Matrix3d kinematic_matrix_rate(const Eigen::Vector3d& eta, const Eigen::V
 }
 
 void write_setpoint(const CascadeSetpoint& s, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  if (diagnostics.size() >= 3) diagnostics.head<3>() << s.roll_des_rad, s.pitch_des_rad, s.pitch_override_active;
+  diagnostics.head<3>() << s.roll_des_rad, s.pitch_des_rad, s.pitch_override_active;
 }
 
 }  // namespace
@@ -66,9 +64,9 @@ std::vector<std::string> EulerPdController::diagnostic_names() const {
   return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
 }
 
-ControlCommand EulerPdController::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                          const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  const EulerView v = view(state, "EulerPdController");
+ControlCommand EulerPdController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                             const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
+  const EulerView v = view(state);
   const auto& g = options_.pd;
   const Eigen::Vector3d u_t = -g.kp_translation.cwiseProduct(v.position - reference.position_m) -
                               g.kd_translation.cwiseProduct(v.velocity - reference.velocity_m_per_s);
@@ -85,9 +83,9 @@ std::vector<std::string> EulerSmcController::diagnostic_names() const {
   return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
 }
 
-ControlCommand EulerSmcController::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                           const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  const EulerView v = view(state, "EulerSmcController");
+ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                              const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
+  const EulerView v = view(state);
   const auto& g = options_.smc;
   const auto& plant = options_.plant;
   const double sign = g.tanh_sign == SmcTanhSign::Minus ? -1.0 : 1.0;

@@ -40,8 +40,10 @@ class EulerPdController final : public Controller {
   [[nodiscard]] std::string_view name() const override { return "pd"; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
   [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
-  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
-                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ protected:
+  ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                            Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
   ControllerOptions options_;
@@ -53,8 +55,10 @@ class EulerSmcController final : public Controller {
   [[nodiscard]] std::string_view name() const override { return "smc"; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
   [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
-  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
-                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ protected:
+  ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                            Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
   ControllerOptions options_;

@@ -11,8 +11,9 @@ HoverController::HoverController(const quadrotor::QuadrotorParameters& parameter
   if (!std::isfinite(thrust_n_)) throw std::invalid_argument("HoverController: thrust is not finite");
 }
 
-ControlCommand HoverController::compute(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& /*state*/,
-                                        const Reference& /*reference*/, Eigen::Ref<Eigen::VectorXd> /*diagnostics*/) {
+ControlCommand HoverController::do_compute(double /*t_s*/, const Eigen::Ref<const Eigen::VectorXd>& /*state*/,
+                                           const Reference& /*reference*/,
+                                           Eigen::Ref<Eigen::VectorXd> /*diagnostics*/) {
   ControlCommand command;
   command.thrust_n = thrust_n_;
   return command;

@@ -15,8 +15,10 @@ class HoverController final : public Controller {
 
   [[nodiscard]] std::string_view name() const override { return "hover"; }
   [[nodiscard]] PlantKind plant_kind() const override { return plant_kind_; }
-  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
-                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
+
+ protected:
+  ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                            Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
   PlantKind plant_kind_;

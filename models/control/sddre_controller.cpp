@@ -108,9 +108,12 @@ std::vector<std::string> SddreController::diagnostic_names() const {
           "pitch_override_active"};
 }
 
-ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                        const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  if (state.size() != qs::kSize) throw std::invalid_argument("SddreController: state must have 13 entries");
+ControllerStats SddreController::stats() const {
+  return {{{translation_.name, translation_.stats}, {orientation_.name, orientation_.stats}}, last_failure_};
+}
+
+ControlCommand SddreController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
+                                           const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
   quadrotor::QuaternionState x = state;
   ++steps_;
   const auto& plant = options_.plant;
@@ -158,14 +161,12 @@ ControlCommand SddreController::compute(double t_s, const Eigen::Ref<const Eigen
   command.thrust_n = setpoint.thrust_n;
   command.torque_nm = orientation_.input(orientation_error);
 
-  if (diagnostics.size() >= 14) {
-    diagnostics.head<14>() << horizon_s, static_cast<double>(kt.status),
-        static_cast<double>(translation_.stats.failures()), kt.diagnostics.warm_started ? 1.0 : 0.0,
-        kt.diagnostics.fell_back ? 1.0 : 0.0, kt.diagnostics.relative_residual, static_cast<double>(ko.status),
-        static_cast<double>(orientation_.stats.failures()), ko.diagnostics.warm_started ? 1.0 : 0.0,
-        ko.diagnostics.fell_back ? 1.0 : 0.0, ko.diagnostics.relative_residual, setpoint.roll_des_rad,
-        setpoint.pitch_des_rad, setpoint.pitch_override_active ? 1.0 : 0.0;
-  }
+  diagnostics.head<14>() << horizon_s, static_cast<double>(kt.status),
+      static_cast<double>(translation_.stats.failures()), kt.diagnostics.warm_started ? 1.0 : 0.0,
+      kt.diagnostics.fell_back ? 1.0 : 0.0, kt.diagnostics.relative_residual, static_cast<double>(ko.status),
+      static_cast<double>(orientation_.stats.failures()), ko.diagnostics.warm_started ? 1.0 : 0.0,
+      ko.diagnostics.fell_back ? 1.0 : 0.0, ko.diagnostics.relative_residual, setpoint.roll_des_rad,
+      setpoint.pitch_des_rad, setpoint.pitch_override_active ? 1.0 : 0.0;
   return command;
 }
 

@@ -57,15 +57,19 @@ class SddreController final : public Controller {
   [[nodiscard]] std::string_view name() const override { return name_; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Quaternion; }
   [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
-  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
-                         Eigen::Ref<Eigen::VectorXd> diagnostics) override;
   void reset() override;
   [[nodiscard]] std::string_view solver_failure_limit_message() const override { return failure_limit_message_; }
+  /// {{"translation", ...}, {"orientation", ...}} and the last failure message.
+  [[nodiscard]] ControllerStats stats() const override;
 
   [[nodiscard]] SddreCounters counters() const { return {steps_, translation_.stats, orientation_.stats}; }
   [[nodiscard]] const std::string& last_failure_message() const { return last_failure_; }
   [[nodiscard]] const riccati::SubsystemRiccatiSolver& translation_solver() const { return *translation_.solver; }
   [[nodiscard]] const riccati::SubsystemRiccatiSolver& orientation_solver() const { return *orientation_.solver; }
+
+ protected:
+  ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
+                            Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
   /// One 6 x 3 subsystem of the cascade (translation, Eq. 25; orientation,

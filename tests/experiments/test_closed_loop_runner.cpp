@@ -34,8 +34,10 @@ class FunctionController final : public control::Controller {
   std::string_view name() const override { return "function"; }
   PlantKind plant_kind() const override { return kind_; }
   std::vector<std::string> diagnostic_names() const override { return {"t_echo_s"}; }
-  ControlCommand compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>&, const control::Reference&,
-                         Eigen::Ref<Eigen::VectorXd> diagnostics) override {
+
+ protected:
+  ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>&, const control::Reference&,
+                            Eigen::Ref<Eigen::VectorXd> diagnostics) override {
     diagnostics(0) = t_s;
     return f_(t_s);
   }

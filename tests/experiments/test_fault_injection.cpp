@@ -112,20 +112,24 @@ TEST(SddreFailurePolicy, HoldsTheLastGoodGainAndCountsEachFailure) {
     EXPECT_EQ(got[k].torque_nm, want[held].torque_nm) << "step " << k;
   }
   EXPECT_NE(want[3].thrust_n, want[2].thrust_n);  // the horizon matters: holding is observable
-  const control::SddreCounters counters = static_cast<const control::SddreController&>(*faulty).counters();
-  EXPECT_EQ(counters.translation.failures(), 2);
-  EXPECT_EQ(counters.orientation.failures(), 2);
-  EXPECT_EQ(counters.longest_failure_streak(), 2);
-  EXPECT_EQ(counters.translation.failure_streak, 0);  // step 5 succeeded
+  // Read through the generic Controller::stats(), as flight.cpp does.
+  const control::ControllerStats stats = faulty->stats();
+  ASSERT_NE(stats.find("translation"), nullptr);
+  ASSERT_NE(stats.find("orientation"), nullptr);
+  const riccati::RiccatiSolveStats& translation = *stats.find("translation");
+  const riccati::RiccatiSolveStats& orientation = *stats.find("orientation");
+  EXPECT_EQ(translation.failures(), 2);
+  EXPECT_EQ(orientation.failures(), 2);
+  EXPECT_EQ(stats.solver_failures(), 4);
+  EXPECT_EQ(stats.longest_solver_failure_streak(), 2);
+  EXPECT_EQ(translation.failure_streak, 0);  // step 5 succeeded
   // Typed per-status counts: 7 solves, the injected status twice, at t = 1.5 s and 2 s (tf = 10 s).
-  EXPECT_EQ(counters.orientation.statuses.total(), 7);
-  EXPECT_EQ(counters.orientation.statuses[riccati::RiccatiStatus::NotConverged], 2);
-  EXPECT_EQ(counters.orientation.statuses[riccati::RiccatiStatus::Success], 5);
-  EXPECT_EQ(counters.orientation.min_failed_horizon_s, 8.0);
-  EXPECT_EQ(counters.orientation.max_failed_horizon_s, 8.5);
-  EXPECT_NE(
-      static_cast<const control::SddreController&>(*faulty).last_failure_message().find("injected fault at call 4"),
-      std::string::npos);
+  EXPECT_EQ(orientation.statuses.total(), 7);
+  EXPECT_EQ(orientation.statuses[riccati::RiccatiStatus::NotConverged], 2);
+  EXPECT_EQ(orientation.statuses[riccati::RiccatiStatus::Success], 5);
+  EXPECT_EQ(orientation.min_failed_horizon_s, 8.0);
+  EXPECT_EQ(orientation.max_failed_horizon_s, 8.5);
+  EXPECT_NE(stats.last_solver_failure.find("injected fault at call 4"), std::string::npos);
   EXPECT_TRUE(faulty->solver_failure_limit_message().empty());  // default: no limit
 }
 

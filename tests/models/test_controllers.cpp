@@ -65,6 +65,56 @@ TEST_P(EveryController, DiagnosticsAreFinite) {
   }
 }
 
+// compute() (the base class) checks both sizes for every controller: a state
+// of the other plant's layout and a diagnostics vector one entry too long are
+// refused with the controller's name and both sizes, before do_compute().
+TEST_P(EveryController, ComputeRefusesAStateOrDiagnosticsOfTheWrongSize) {
+  auto controller = qc::controller_registry().create(GetParam(), qsddre::testing::regulation_scenario().controller);
+  const Eigen::VectorXd x = state_at(*controller, {0, 0, 0}, {0, 0, 0});
+  const bool euler = controller->plant_kind() == qc::PlantKind::Euler;
+  const Eigen::VectorXd other_layout =
+      Eigen::VectorXd::Zero(euler ? qq::quaternion_state::kSize : qq::euler_state::kSize);
+  const auto count = static_cast<Eigen::Index>(controller->diagnostic_names().size());
+  Eigen::VectorXd diagnostics(count), wrong_diagnostics(count + 1);
+  try {
+    (void)controller->compute(0.0, other_layout, {}, diagnostics);
+    ADD_FAILURE() << GetParam() << ": a state of the wrong size was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string expected = "controller " + GetParam() + ": state has " + std::to_string(other_layout.size()) +
+                                 " entries, the " + (euler ? "Euler" : "quaternion") + " plant's state has " +
+                                 std::to_string(x.size());
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+  EXPECT_THROW((void)controller->compute(0.0, x, {}, wrong_diagnostics), std::invalid_argument) << GetParam();
+  EXPECT_NO_THROW((void)controller->compute(0.0, x, {}, diagnostics)) << GetParam();
+}
+
+// stats() is the generic record of a controller's solves: one entry per
+// solving subsystem, one solve per compute() each; none for the baselines.
+TEST_P(EveryController, StatsCountOneSolvePerSubsystemAndStep) {
+  auto controller = qc::controller_registry().create(GetParam(), qsddre::testing::regulation_scenario().controller);
+  qc::Reference target;
+  target.position_m = {-2, 3, 1.5};
+  Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
+  constexpr int kSteps = 3;
+  for (int k = 0; k < kSteps; ++k)
+    (void)controller->compute(0.1 * k, state_at(*controller, {0, 0, 0}, {0.1, -0.2, 0.3}), target, diagnostics);
+  const qc::ControllerStats stats = controller->stats();
+  if (controller->plant_kind() == qc::PlantKind::Euler) {
+    EXPECT_TRUE(stats.solves.empty()) << GetParam();  // PD and SMC solve no Riccati equation
+    return;
+  }
+  ASSERT_EQ(stats.solves.size(), 2u) << GetParam();
+  for (const char* subsystem : {"translation", "orientation"}) {
+    const auto* record = stats.find(subsystem);
+    ASSERT_NE(record, nullptr) << GetParam() << " " << subsystem;
+    EXPECT_EQ(record->statuses.total(), kSteps) << GetParam() << " " << subsystem;
+  }
+  EXPECT_EQ(stats.solver_failures(), 0) << GetParam();
+  controller->reset();
+  EXPECT_EQ(controller->stats().find("translation")->statuses.total(), 0) << GetParam();  // reset forgets the record
+}
+
 // Every registered controller, so that a new one is tested without editing this file.
 INSTANTIATE_TEST_SUITE_P(Registered, EveryController, ::testing::ValuesIn(qc::controller_registry().names()));
 

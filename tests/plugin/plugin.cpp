@@ -92,8 +92,10 @@ class AltitudePdController final : public qc::Controller {
   explicit AltitudePdController(const qc::ControllerOptions& options) : options_(options) {}
   std::string_view name() const override { return "plugin-altitude-pd"; }
   qc::PlantKind plant_kind() const override { return qc::PlantKind::Euler; }
-  qc::ControlCommand compute(double, const Eigen::Ref<const Eigen::VectorXd>& x, const qc::Reference& reference,
-                             Eigen::Ref<Eigen::VectorXd>) override {
+
+ protected:
+  qc::ControlCommand do_compute(double, const Eigen::Ref<const Eigen::VectorXd>& x, const qc::Reference& reference,
+                                Eigen::Ref<Eigen::VectorXd>) override {
     namespace es = qsddre::quadrotor::euler_state;
     const auto& plant = options_.plant;
     const Eigen::Vector3d angles = x.segment<3>(es::kEuler);
