@@ -19,7 +19,7 @@ namespace qe = qsddre::experiments;
 namespace {
 
 void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) {
-  qe::Campaign c = qe::load_campaign(qe::builtin_campaign_directory() / "standard.json", {1000, false, 0.0, {}});
+  qe::Campaign c = qe::load_campaign(qe::builtin_campaign_directory() / "standard.json", {1000, false, 0.0, {}, {}});
   if (target_only) c.controllers = {{"sddre/lyapunov-negative", "sddre", "lyapunov-negative"}};
   // 64 cases: with 8 the last runs left one of two threads idle (runs differ
   // in cost), which understated the 2-thread rate by ~20%.

@@ -9,6 +9,7 @@
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/plugin_arguments.hpp"
 #include "solvers/ode/integrator.hpp"
+#include "solvers/riccati/solver_options.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--solver", chosen_solvers,
                  "fly only this Riccati solver (repeatable; default: every registered one)");
   app.add_option("--integrator", chosen_integrators, "fly only this integrator (repeatable; default: every one)");
+  std::vector<std::string> solver_option_texts;
+  qe::add_solver_option_flag(app, solver_option_texts, "every flown solver (choose them with --solver)");
   app.footer("Solvers: " + solvers.joined_names() +
              "\nIntegrators: " + qsddre::ode::integrator_registry().joined_names());
   if (const auto exit_code =
@@ -51,6 +54,14 @@ int main(int argc, char** argv) {
     }
   if (!chosen_solvers.empty()) options.solvers = chosen_solvers;
   if (!chosen_integrators.empty()) options.integrators = chosen_integrators;
+  // Checked before any flight; applied after the matrix's own max_step_s below.
+  try {
+    qsddre::riccati::RiccatiSolverOptions checked;
+    qsddre::riccati::apply_solver_option_texts(checked, solver_option_texts, options.solvers);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "closed_loop_matrix: --solver-option: " << e.what() << "\n";
+    return qe::kExitBadInput;
+  }
   try {
     std::vector<qe::MatrixRow> rows;
     for (const char* name : {"regulation", "cobra"}) {
@@ -66,6 +77,8 @@ int main(int argc, char** argv) {
       // backward-rk4 at 1 ms steps (its default is 0.1 ms): its own
       // step-doubling estimate still vouches for every K it returns.
       scenario.controller.solver_options.max_step_s = 1e-3;
+      qsddre::riccati::apply_solver_option_texts(scenario.controller.solver_options, solver_option_texts,
+                                                 options.solvers);
       if (quick) {
         scenario.final_time_s = 0.5;
         scenario.controller.final_time_s = 0.5;

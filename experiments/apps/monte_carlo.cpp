@@ -249,6 +249,8 @@ int main(int argc, char** argv) {
   app.add_option("--replay", o.replay, "fly case INDEX alone, print its rows, write OUT/replay_INDEX/");
   app.add_option("--controller", o.overrides.controllers,
                  "fly only this controller (repeatable): sddre/<solver>, sddre, sdre, pd, smc");
+  qe::add_solver_option_flag(app, o.overrides.solver_options,
+                             "every sddre/<solver> the campaign flies (set in its solver_options)");
   app.add_flag("--quick", o.overrides.quick, "250 Hz control, 50 Hz log (CI)");
   app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
   app.add_option("--progress-interval", o.progress_interval_s, "seconds between progress lines (not a terminal)")

@@ -11,6 +11,7 @@
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/plugin_arguments.hpp"
+#include "solvers/riccati/solver_options.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   CLI::App app("Accuracy of every finite-horizon Riccati solver against a long double reference", "riccati_accuracy");
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--solver", solvers, "solver to study (repeatable; default: every registered one)");
+  std::vector<std::string> solver_option_texts;
+  qe::add_solver_option_flag(app, solver_option_texts, "every studied solver (choose them with --solver)");
   app.add_flag("--quick", quick, "smaller grid (1 horizon per decade, fewer problems), used in CI");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer("Registered finite-horizon Riccati solvers:\n  " + registry.joined_names("\n  "));
@@ -60,6 +63,14 @@ int main(int argc, char** argv) {
       return qe::kExitBadInput;
     }
   if (solvers.empty()) solvers = registry.names();
+  // On top of the study's own options (study_solver_options()).
+  qsddre::riccati::RiccatiSolverOptions solver_options = qe::study_solver_options();
+  try {
+    qsddre::riccati::apply_solver_option_texts(solver_options, solver_option_texts, solvers);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "riccati_accuracy: --solver-option: " << e.what() << "\n";
+    return qe::kExitBadInput;
+  }
 
   const auto horizons = qe::log_horizon_grid(quick ? 1 : 3);
   const auto problems = qe::accuracy_problem_set(quick);
@@ -67,7 +78,7 @@ int main(int argc, char** argv) {
             << horizons.size() << " horizons (1e-3 .. 1e4 s), out=" << out_dir.string() << (quick ? " quick" : "")
             << "\n";
   try {
-    const auto rows = qe::run_accuracy_study(problems, solvers, horizons);
+    const auto rows = qe::run_accuracy_study(problems, solvers, horizons, solver_options);
     auto summary = qe::summarise_accuracy(rows);
     qe::add_breakdown_predictions(summary, problems);
     qe::ExperimentOutput output(qe::accuracy_table(rows));

@@ -161,9 +161,7 @@ int main(int argc, char** argv) {
   app.add_option("--horizon", horizon_s, "tf - t in seconds (required except for steady-state)");
   app.add_option("--out", out_path, "write K here (atomically) instead of stdout");
   std::vector<std::string> solver_option_texts;
-  app.add_option("--solver-option", solver_option_texts,
-                 "KEY=VALUE option of the solver (repeatable; checked against the options it declares)")
-      ->type_name("KEY=VALUE");
+  ex::add_solver_option_flag(app, solver_option_texts, "the solver");
   app.add_option("--root", root, "CARE root (with --solver steady-state, no --F): stabilizing|anti-stabilizing")
       ->check(CLI::IsMember({"stabilizing", "anti-stabilizing"}));
   app.add_option("--method", method, "CARE method (with --solver steady-state, no --F): auto|schur|pencil|sign")
@@ -175,10 +173,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<rc::DynamicRiccatiSolver> solver;
   try {
     if (!registry.contains(solver_name)) return fail("--solver: " + registry.unknown_name_message(solver_name));
-    std::vector<rc::SolverOptionSetting> settings;
-    for (const auto& text : solver_option_texts) settings.push_back(rc::parse_solver_option(text));
     rc::RiccatiSolverOptions solver_options;
-    rc::apply_solver_options(solver_options, settings, {solver_name});
+    rc::apply_solver_option_texts(solver_options, solver_option_texts, {solver_name});
     solver = registry.create<rc::DynamicRiccatiSolver>(solver_name, solver_options);
   } catch (const std::invalid_argument& e) {
     return fail(std::string("--solver-option: ") + e.what());

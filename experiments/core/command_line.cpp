@@ -81,6 +81,13 @@ std::string check_output_ownership(const std::filesystem::path& directory, std::
   return {};
 }
 
+void add_solver_option_flag(CLI::App& app, std::vector<std::string>& texts, std::string_view which_solvers) {
+  app.add_option("--solver-option", texts,
+                 "KEY=VALUE option of " + std::string(which_solvers) +
+                     " (repeatable; each must declare KEY; solvers/riccati/solver_options.hpp)")
+      ->type_name("KEY=VALUE");
+}
+
 std::string check_number(std::string_view flag, double value, double min, double max) {
   if (std::isfinite(value) && value >= min && value <= max) return {};
   std::string range;

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -43,6 +44,11 @@ inline constexpr int kExitBadInput = 2;
 /// unless `force`. Empty if fine, else "--out DIR: <problem>".
 [[nodiscard]] std::string check_output_ownership(const std::filesystem::path& directory, std::string_view experiment,
                                                  bool force);
+
+/// --solver-option KEY=VALUE (repeatable) into `texts`: an option of
+/// `which_solvers` ("the SDDRE solvers", ...), each of which must declare KEY
+/// (riccati::apply_solver_option_texts checks it after the parse).
+void add_solver_option_flag(CLI::App& app, std::vector<std::string>& texts, std::string_view which_solvers);
 
 /// A finite number within [min, max], or a message naming the flag and the
 /// value ("--horizon: must be a finite number >= 0, got nan"); empty if fine.

@@ -141,10 +141,7 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
   app.add_option("--integrator", options.integrator, "plant integrator (default: the scenario's)");
   app.add_option("--controller", options.controllers, "controller to fly (repeatable; default: the scenario's list)");
   app.add_option("--variant", options.variants, "reading of the paper to fly (repeatable; listed below)");
-  app.add_option("--solver-option", options.solver_options,
-                 "KEY=VALUE option of the SDDRE solvers (repeatable; checked against the options they declare, "
-                 "solvers/riccati/solver_options.hpp)")
-      ->type_name("KEY=VALUE");
+  add_solver_option_flag(app, options.solver_options, "both SDDRE solvers");
   app.add_flag("--quick", options.quick, "cheaper variant (used in CI)");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
   app.footer(scenario_help(argc, argv, options.scenario_file) + registered_plugins() +

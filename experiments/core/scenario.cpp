@@ -108,18 +108,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   s.controller.orientation_solver = sddre.string("orientation_solver");
   s.controller.translation = read_weights(sddre.object("translation"));
   s.controller.orientation = read_weights(sddre.object("orientation"));
-  if (sddre.has("solver_options")) {
-    const nlohmann::json& options = sddre.raw("solver_options");
-    if (!options.is_object()) sddre.fail(sddre.child("solver_options"), "must be an object {\"key\": value}");
-    for (const auto& [key, value] : options.items()) {
-      if (value.is_string())
-        s.solver_option_settings.emplace_back(key, value.get<std::string>());
-      else if (value.is_number())
-        s.solver_option_settings.emplace_back(key, JsonNode::format(value.get<double>()));
-      else
-        sddre.fail(sddre.child("solver_options") + "/" + key, "must be a number or a string");
-    }
-  }
+  if (sddre.has("solver_options")) s.solver_option_settings = read_solver_option_settings(sddre, "solver_options");
 
   const JsonNode pd = top.object("pd");
   pd.allow_only({"kp_translation", "kd_translation", "kp_orientation", "kd_orientation"});
@@ -159,6 +148,21 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   validate_names(s, source);
   apply_solver_option_settings(s, "scenario " + std::string(source) + ": /sddre/solver_options");
   return s;
+}
+
+std::vector<riccati::SolverOptionSetting> read_solver_option_settings(const JsonNode& node, std::string_view key) {
+  const nlohmann::json& options = node.raw(key);
+  if (!options.is_object()) node.fail(node.child(key), "must be an object {\"key\": value}");
+  std::vector<riccati::SolverOptionSetting> settings;
+  for (const auto& [name, value] : options.items()) {
+    if (value.is_string())
+      settings.emplace_back(name, value.get<std::string>());
+    else if (value.is_number())
+      settings.emplace_back(name, JsonNode::format(value.get<double>()));
+    else
+      node.fail(node.child(key) + "/" + name, "must be a number or a string");
+  }
+  return settings;
 }
 
 void apply_solver_option_settings(Scenario& s, std::string_view where) {

@@ -37,6 +37,8 @@
 
 namespace qsddre::experiments {
 
+class JsonNode;
+
 struct InitialState {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw
@@ -74,6 +76,12 @@ struct Scenario {
 /// Checks the names a command line may override (controllers, solvers,
 /// integrator) against the registries; throws InputError naming `what`.
 void validate_names(const Scenario& scenario, std::string_view source);
+
+/// The object `key` of `node` ({"KEY": number or string, ...}, a
+/// "solver_options" object of a scenario or a campaign) as KEY, VALUE text;
+/// fails naming the JSON path when it is not an object or a value is neither.
+[[nodiscard]] std::vector<riccati::SolverOptionSetting> read_solver_option_settings(const JsonNode& node,
+                                                                                    std::string_view key);
 
 /// Applies scenario.solver_option_settings to scenario.controller.solver_options
 /// after checking that both SDDRE solvers declare each key; InputError

@@ -9,6 +9,7 @@
 #include "experiments/core/json_node.hpp"
 #include "models/control/controller_registry.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/solver_options.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 
 #ifndef QSDDRE_CAMPAIGN_DIR
@@ -73,6 +74,22 @@ void read_controllers(const JsonNode& top, Campaign& c) {
   }
   for (const auto& entry : c.controllers)
     if (!labels.insert(entry.label).second) top.fail("/controllers", "\"" + entry.label + "\" is listed twice");
+}
+
+// The campaign's solver_options, checked against every SDDRE solver it flies
+// and applied on top of the scenario's (each flight copies c.scenario).
+void read_solver_options(const JsonNode& top, Campaign& c) {
+  const std::vector<riccati::SolverOptionSetting> settings = read_solver_option_settings(top, "solver_options");
+  std::vector<std::string> solvers;
+  for (const auto& entry : c.controllers)
+    if (!entry.solver.empty()) solvers.push_back(entry.solver);
+  if (solvers.empty() && !settings.empty())
+    top.fail("/solver_options", "the campaign flies no sddre/<solver> to take solver options");
+  try {
+    riccati::apply_solver_options(c.scenario.controller.solver_options, settings, solvers);
+  } catch (const std::invalid_argument& e) {
+    top.fail("/solver_options", e.what());
+  }
 }
 
 void read_distributions(const JsonNode& top, Campaign& c) {
@@ -146,8 +163,8 @@ Campaign parse_campaign(std::string_view json_text, std::string_view source, con
   {
     const JsonNode top(root, "", source, "campaign");
     top.allow_only({"name", "description", "seed", "runs", "scenario", "controllers", "sddre_solvers",
-                    "success_radius_m", "max_consecutive_solver_failures", "envelope", "initial_state",
-                    "model_mismatch", "actuator_limits", "wind_gust", "measurement_noise"});
+                    "success_radius_m", "max_consecutive_solver_failures", "solver_options", "envelope",
+                    "initial_state", "model_mismatch", "actuator_limits", "wind_gust", "measurement_noise"});
     json scenario = resolved_scenario(top, source, directory);
     if (overrides.quick && scenario.is_object()) {
       scenario["control_rate_hz"] = 250.0;
@@ -157,6 +174,19 @@ Campaign parse_campaign(std::string_view json_text, std::string_view source, con
     root["scenario"] = std::move(scenario);
     if (overrides.runs > 0) root["runs"] = overrides.runs;
     if (!overrides.controllers.empty()) select_controllers(root, overrides.controllers);
+    if (!overrides.solver_options.empty()) {
+      if (!root.contains("solver_options")) root["solver_options"] = json::object();
+      if (!root["solver_options"].is_object()) top.fail("/solver_options", "must be an object {\"key\": value}");
+      for (const auto& text : overrides.solver_options) {
+        riccati::SolverOptionSetting setting;
+        try {
+          setting = riccati::parse_solver_option(text);
+        } catch (const std::invalid_argument& e) {
+          throw InputError(std::string("--solver-option: ") + e.what());
+        }
+        root["solver_options"][setting.first] = setting.second;
+      }
+    }
   }
   const JsonNode top(root, "", source, "campaign");
   Campaign c;
@@ -166,6 +196,7 @@ Campaign parse_campaign(std::string_view json_text, std::string_view source, con
   c.runs = static_cast<long>(top.integer("runs", 1, 100'000'000));
   c.scenario = parse_scenario(root["scenario"].dump(), std::string(source) + " (key /scenario)");
   read_controllers(top, c);
+  if (top.has("solver_options")) read_solver_options(top, c);
   c.success_radius_m = top.positive("success_radius_m");
   c.max_consecutive_solver_failures = static_cast<long>(top.integer("max_consecutive_solver_failures", 0, LONG_MAX));
 

@@ -17,6 +17,9 @@
 //             non-finite state, no other stop) within this distance of the
 //             target at tf
 //   max_consecutive_solver_failures (integer >= 0)
+//   solver_options (optional): {"KEY": value} for the flown SDDRE solvers
+//             (solvers/riccati/solver_options.hpp), each declared by every
+//             sddre/<solver> the campaign flies; on top of the scenario's
 //   envelope: ground_z_m, max_position_radius_m, max_speed_m_per_s,
 //             max_body_rate_rad_per_s
 //   initial_state: position_offset_m[3], velocity_m_per_s[3],
@@ -100,6 +103,9 @@ struct CampaignOverrides {
   /// "sdre", "pd", "smc"), in this order; empty = the file's list. Unknown
   /// names are an InputError naming --controller.
   std::vector<std::string> controllers;
+  /// --solver-option KEY=VALUE texts: set in the campaign's solver_options
+  /// (after the file's), so they are part of resolved_json.
+  std::vector<std::string> solver_options;
 };
 
 /// source names the file in messages; directory resolves a scenario file name.

@@ -102,4 +102,12 @@ SolverOptionSetting parse_solver_option(std::string_view text) {
   return {std::string(text.substr(0, equals)), std::string(text.substr(equals + 1))};
 }
 
+void apply_solver_option_texts(RiccatiSolverOptions& options, const std::vector<std::string>& texts,
+                               const std::vector<std::string>& solvers) {
+  std::vector<SolverOptionSetting> settings;
+  settings.reserve(texts.size());
+  for (const auto& text : texts) settings.push_back(parse_solver_option(text));
+  apply_solver_options(options, settings, solvers);
+}
+
 }  // namespace qsddre::riccati

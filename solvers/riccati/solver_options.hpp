@@ -38,4 +38,10 @@ void apply_solver_options(RiccatiSolverOptions& options, const std::vector<Solve
 /// no '=' or KEY is empty.
 [[nodiscard]] SolverOptionSetting parse_solver_option(std::string_view text);
 
+/// parse_solver_option() of each text, then apply_solver_options(): the
+/// `--solver-option KEY=VALUE` flags of a command line, checked against every
+/// solver in `solvers`.
+void apply_solver_option_texts(RiccatiSolverOptions& options, const std::vector<std::string>& texts,
+                               const std::vector<std::string>& solvers);
+
 }  // namespace qsddre::riccati

@@ -185,6 +185,14 @@ case('unknown integrator name (flag)', 'closed_loop_matrix', ['--integrator', 'e
      '--integrator: unknown integrator "euler"; valid choices:')
 case('out of range integer', 'closed_loop_matrix', ['--gain-samples', '0'], '--gain-samples: Value 0 not in range 1 to 1000')
 case('not a number', 'closed_loop_matrix', ['--gain-samples', 'many'], '--gain-samples: Value many not in range')
+case('unknown solver option (flag)', 'riccati_accuracy', ['--solver', 'lyapunov-negative', '--solver-option', 'max_step_s=1e-3'],
+     '--solver-option: solver option max_step_s=1e-3: riccati solver "lyapunov-negative" has no option "max_step_s"')
+case('solver option without a value (flag)', 'riccati_accuracy', ['--solver-option', 'care_method'],
+     '--solver-option: solver option "care_method": expected KEY=VALUE')
+case('unknown solver option (flag)', 'closed_loop_matrix', ['--solver', 'backward-rk4', '--solver-option', 'no_such_key=1'],
+     '--solver-option: solver option no_such_key=1: riccati solver "backward-rk4" has no option "no_such_key"')
+case('solver option out of range (flag)', 'closed_loop_matrix', ['--solver', 'backward-rk4', '--solver-option', 'max_step_s=0'],
+     'solver option max_step_s=0: must be a finite number > 0')
 
 # ---- riccati_solve: flags ----
 args, files = riccati([], replace={'--A': None})

@@ -42,6 +42,12 @@ def add(case, edited, STANDARD, REGULATION):
          '--controller sddre/euler: unknown riccati solver "euler"; valid choices: backward-cvode')
     case('unknown solver name (flag)', MC, ['--controller', 'sddre/'], '--controller sddre/: unknown riccati solver ""')
     case('controller given twice (flag)', MC, ['--controller', 'pd', '--controller', 'pd'], '--controller pd: given twice')
+    case('unknown solver option (flag)', MC, ['--solver-option', 'max_step_s=1e-3'],
+         '/solver_options: solver option max_step_s=1e-3: riccati solver "lyapunov-negative" has no option "max_step_s"')
+    case('solver option without a value (flag)', MC, ['--solver-option', 'max_step_s'],
+         '--solver-option: solver option "max_step_s": expected KEY=VALUE')
+    case('solver option for a campaign without SDDRE (flag)', MC, ['--controller', 'pd', '--solver-option', 'care_method=schur'],
+         '/solver_options: the campaign flies no sddre/<solver> to take solver options')
     case('--out is an existing file', MC, ['--out', '@TMP@/a_file'], 'exists and is not a directory', files={'a_file': 'x\n'})
     case('--out empty', MC, ['--out', ''], '--out: must not be empty')
     case('--out below an existing file', MC, ['--out', '@TMP@/a_file/sub'], 'a_file is not a directory',
@@ -133,6 +139,9 @@ def add(case, edited, STANDARD, REGULATION):
     case('wrong type', MC, C, '/envelope: must be an object, got number', scenario=campaign(('envelope', 1)))
     case('wrong type', MC, C, '/controllers: must be a non-empty array of strings', scenario=campaign(('controllers', 'pd')))
     case('wrong type', MC, C, '/scenario: must be a string', scenario=campaign(('scenario', 5)))
+    case('wrong type', MC, C, '/solver_options: must be an object', scenario=campaign(('solver_options', 3)))
+    case('wrong type', MC, C, '/solver_options/care_method: must be a number or a string',
+         scenario=campaign(('solver_options', {'care_method': [1]})))
     case('wrong array length', MC, C, '/initial_state/position_offset_m: must have 3 entries, got 2',
          scenario=campaign(('initial_state/position_offset_m', [1, 1])))
     case('wrong array length', MC, C, '/wind_gust/start_s: must have 2 entries, got 3',

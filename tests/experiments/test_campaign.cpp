@@ -18,7 +18,7 @@ namespace {
 constexpr long kSamples = 20000;
 
 Campaign standard(long runs, double tf_s = 0.0) {
-  return load_campaign(builtin_campaign_directory() / "standard.json", {runs, true, tf_s, {}});
+  return load_campaign(builtin_campaign_directory() / "standard.json", {runs, true, tf_s, {}, {}});
 }
 
 // n samples: a mean of a quantity with standard deviation sd has standard
@@ -89,6 +89,28 @@ TEST(CampaignSampling, ACaseDependsOnlyOnSeedAndIndex) {
   EXPECT_THROW((void)sample_case(a, 50), std::out_of_range);
 }
 
+// --solver-option lands in the campaign's solver_options (so in
+// resolved_json, which resume and merge compare) and in the options every
+// flight's SDDRE solvers are created with; a key a flown solver does not
+// declare is refused naming it.
+TEST(CampaignSolverOptions, ReachTheFlownSolversAndTheResolvedCampaign) {
+  const Campaign defaults = standard(1);
+  EXPECT_EQ(defaults.scenario.controller.solver_options.care_method, riccati::CareMethod::SignFunction);
+  CampaignOverrides overrides;
+  overrides.runs = 1;
+  overrides.quick = true;
+  overrides.solver_options = {"care_method=schur"};
+  const Campaign c = load_campaign(builtin_campaign_directory() / "standard.json", overrides);
+  EXPECT_EQ(c.scenario.controller.solver_options.care_method, riccati::CareMethod::Schur);
+  EXPECT_NE(c.resolved_json.find("\"care_method\": \"schur\""), std::string::npos);
+  EXPECT_NE(c.resolved_json, defaults.resolved_json);
+  overrides.solver_options = {"max_step_s=1e-3"};  // declared by backward-rk4, not by the lyapunov-* solvers flown
+  EXPECT_THROW((void)load_campaign(builtin_campaign_directory() / "standard.json", overrides), InputError);
+  overrides.controllers = {"sddre/backward-rk4"};
+  const Campaign rk4 = load_campaign(builtin_campaign_directory() / "standard.json", overrides);
+  EXPECT_EQ(rk4.scenario.controller.solver_options.max_step_s, 1e-3);
+}
+
 TEST(CampaignRun, SameCaseSameRecordAndTheLineRoundTrips) {
   const Campaign c = standard(4, 0.2);
   for (std::size_t k = 0; k < c.controllers.size(); ++k) {
@@ -131,12 +153,14 @@ class Recorder final : public control::Controller {
  public:
   std::string_view name() const override { return "recorder"; }
   control::PlantKind plant_kind() const override { return control::PlantKind::Quaternion; }
-  control::ControlCommand compute(double, const Eigen::Ref<const Eigen::VectorXd>& x, const control::Reference&,
-                                  Eigen::Ref<Eigen::VectorXd>) override {
+  std::vector<Eigen::VectorXd> seen;
+
+ protected:
+  control::ControlCommand do_compute(double, const Eigen::Ref<const Eigen::VectorXd>& x, const control::Reference&,
+                                     Eigen::Ref<Eigen::VectorXd>) override {
     seen.push_back(x);
     return {};
   }
-  std::vector<Eigen::VectorXd> seen;
 };
 
 TEST(Disturbances, MeasurementNoiseHasItsStandardDeviationAndReplaysAfterReset) {
