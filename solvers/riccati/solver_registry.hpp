@@ -6,7 +6,8 @@
 //   registry.add(name, description, dynamic_factory)
 //       a solver written for any size (a DynamicRiccatiSolver): the 6 x 3 loop
 //       gets it through DynamicSizeAdapter (copies in and out of preallocated
-//       dynamic matrices; its cost is bench_riccati_core's BM_DynamicSizeAdapter);
+//       dynamic matrices; its cost: bench_riccati_core's adapter-overhead/* and
+//       adapter/* rows, bench/README.md);
 //   registry.add(name, description, dynamic_factory, subsystem_factory), or
 //   registry.add_template<S>(name, description, []<class Solver>(const
 //       RiccatiSolverOptions& o) { return std::make_unique<Solver>(o); })
