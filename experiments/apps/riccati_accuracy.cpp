@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   try {
     const auto rows = qe::run_accuracy_study(problems, solvers, horizons, solver_options);
     auto summary = qe::summarise_accuracy(rows);
-    qe::add_breakdown_predictions(summary, problems);
+    qe::add_breakdown_predictions(summary, problems, solver_options);  // the options the solvers ran with
     qe::ExperimentOutput output(qe::accuracy_table(rows));
     const qe::Table summary_table = qe::accuracy_summary_table(summary);
     output.files.emplace_back("summary.csv", summary_table.csv());
