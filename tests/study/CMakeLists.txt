@@ -8,6 +8,15 @@ if(QSDDRE_BUILD_EXPERIMENTS)
     QSDDRE_CLOSED_LOOP_MATRIX="$<TARGET_FILE:closed_loop_matrix>"
     QSDDRE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_study_outputs riccati_accuracy integrator_study closed_loop_matrix)
+  # --solver-option reaches the studied solver and the breakdown prediction:
+  # backward-rk4 at 10 ms steps stays accurate on the scalar problem up to
+  # 1000 s (at its default 0.1 ms steps the work limit stops it at 10 s), and
+  # the work-limit prediction made with the same options brackets that.
+  add_test(NAME riccati_accuracy_solver_option
+    COMMAND riccati_accuracy --quick --no-plots --solver backward-rk4 --solver-option max_step_s=1e-2
+      --out ${CMAKE_CURRENT_BINARY_DIR}/solver_option)
+  set_tests_properties(riccati_accuracy_solver_option PROPERTIES PASS_REGULAR_EXPRESSION
+    "\\| backward-rk4 \\| scalar +\\| 1000 +\\|[^|]*\\|[^|]*\\|[^|]*\\|[^|]*\\|[^|]*\\| work-limit +\\| yes ")
 endif()
 
 # scripts/bench_summary.py's cost-growth fits on synthetic input.
