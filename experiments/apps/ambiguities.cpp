@@ -159,17 +159,12 @@ qe::ExperimentOutput run(const qe::Scenario& regulation, const qe::ExperimentOpt
   return out;
 }
 
-void make_quick(qe::Scenario& s) {
-  s.control_rate_hz = 250.0;
-  s.log_rate_hz = 50.0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   // The scenario option names the regulation scenario; the Cobra is always cobra.json.
   const qe::ExperimentSpec spec{
       "ambiguities", "Measured effect of each ambiguous reading of the paper (SDDRE and SMC) on Table I and the Cobra",
-      make_quick, "regulation.json"};
+      qe::quarter_rate_quick, "regulation.json"};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

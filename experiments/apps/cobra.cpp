@@ -127,15 +127,11 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   return out;
 }
 
-void make_quick(qe::Scenario& s) {
-  s.control_rate_hz = 250.0;  // 4 ms control steps: same manoeuvre, a quarter of the work
-  s.log_rate_hz = 50.0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const qe::ExperimentSpec spec{
-      "cobra", "Paper Section 7.2: Pugachev's Cobra, SDDRE on quaternions vs PD/SMC on Euler angles", make_quick, ""};
+  const qe::ExperimentSpec spec{"cobra",
+                                "Paper Section 7.2: Pugachev's Cobra, SDDRE on quaternions vs PD/SMC on Euler angles",
+                                qe::quarter_rate_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

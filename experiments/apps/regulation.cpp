@@ -90,15 +90,11 @@ qe::ExperimentOutput run(const qe::Scenario& scenario, const qe::ExperimentOptio
   return out;
 }
 
-void make_quick(qe::Scenario& s) {
-  s.control_rate_hz = 250.0;  // 4 ms control steps: same dynamics, a quarter of the work
-  s.log_rate_hz = 50.0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const qe::ExperimentSpec spec{
-      "regulation", "Paper Section 7.1 / Table I: PD, SMC, SDDRE, SDRE regulation to (-2, 3, 1.5) m", make_quick, ""};
+  const qe::ExperimentSpec spec{"regulation",
+                                "Paper Section 7.1 / Table I: PD, SMC, SDDRE, SDRE regulation to (-2, 3, 1.5) m",
+                                qe::quarter_rate_quick, ""};
   return qe::run_experiment_main(argc, argv, spec, run, std::cout, std::cerr);
 }

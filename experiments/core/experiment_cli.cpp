@@ -189,4 +189,9 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
   return 0;
 }
 
+void quarter_rate_quick(Scenario& scenario) {
+  scenario.control_rate_hz = 250.0;
+  scenario.log_rate_hz = 50.0;
+}
+
 }  // namespace qsddre::experiments

@@ -66,6 +66,10 @@ struct ExperimentSpec {
   std::string default_scenario;
 };
 
+/// The flight experiments' --quick (ExperimentSpec::make_quick): 4 ms control
+/// steps (250 Hz) and a 50 Hz log: the same dynamics, a quarter of the work.
+void quarter_rate_quick(Scenario& scenario);
+
 using ExperimentRun = std::function<ExperimentOutput(const Scenario& scenario, const ExperimentOptions& options)>;
 
 /// The whole main() of an experiment binary; returns the process exit code
