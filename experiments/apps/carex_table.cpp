@@ -6,7 +6,10 @@
 //
 //   carex_table [--out results/carex_table] [--quick]
 //
-// Writes table.csv / table.md (one row per example) and provenance.json.
+// Writes table.csv / table.md (one row per example), matrices.json (A, B, Q,
+// R and the reference root of every example that has one, %.17g, for peers
+// outside this binary: scripts/carex_scipy.py runs SciPy on them) and
+// provenance.json.
 // --quick leaves out Example 4.4 (n = 421, ~1 min here for the binary128 reference).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -22,6 +25,21 @@ namespace qe = qsddre::experiments;
 namespace qt = qsddre::testing;
 
 namespace {
+
+/// A matrix as JSON rows, every double round-tripping.
+std::string json_matrix(const Eigen::MatrixXd& M) {
+  std::string text = "[";
+  char entry[32];
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    text += i == 0 ? "[" : ", [";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      std::snprintf(entry, sizeof entry, "%s%.17g", j == 0 ? "" : ", ", M(i, j));
+      text += entry;
+    }
+    text += "]";
+  }
+  return text + "]";
+}
 
 std::string number(double value) {
   if (!(value == value)) return "nan";
@@ -47,9 +65,15 @@ int main(int argc, char** argv) {
                      "condition", "sb02qd_condition", "relative_residual", "sb02md_error", "sb02od_error",
                      "within_10x_best_peer", "error_over_ferr", "message"});
     int with_reference = 0, within = 0, success_above_bound = 0;
+    std::string matrices = "[\n";
     for (const auto& example : qt::carex_collection(!quick)) {
       std::cerr << "carex_table: " << example.id << " (n = " << example.A.rows() << ")\n";
       const qt::CarexRow row = qt::evaluate_carex(example);
+      if (row.X_ref.size() > 0)
+        matrices += std::string(matrices.size() > 2 ? ",\n" : "") + "{\"example\": \"" + row.id +
+                    "\", \"A\": " + json_matrix(example.A) + ", \"B\": " + json_matrix(example.B) +
+                    ", \"Q\": " + json_matrix(example.Q) + ", \"R\": " + json_matrix(example.R) +
+                    ", \"X_ref\": " + json_matrix(row.X_ref) + "}";
       const bool has_reference = row.reference != "none";
       const bool within_row = has_reference && row.our_error <= 10.0 * std::max(row.best_peer_error(), 1e-15);
       with_reference += has_reference;
@@ -70,6 +94,7 @@ int main(int argc, char** argv) {
                   "%d of %d examples with a reference within 10x of the best peer; %d successes above 100 x FERR\n",
                   within, with_reference, success_above_bound);
     output.files.emplace_back("summary.txt", summary);
+    output.files.emplace_back("matrices.json", matrices + "\n]\n");
     std::cout << table.markdown() << "\n" << summary;
     qe::write_experiment_output(out_dir, output, {"carex_table", std::vector<std::string>(argv, argv + argc), 0}, false,
                                 std::cerr);

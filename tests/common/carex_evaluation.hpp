@@ -40,6 +40,7 @@ struct CarexRow {
   double sb02od_error = std::numeric_limits<double>::quiet_NaN();
   int sb02md_info = 0, sb02od_info = 0;
   bool ok = false;
+  Eigen::MatrixXd X_ref;  ///< the reference root (empty: none)
   [[nodiscard]] double best_peer_error() const {
     double best = std::numeric_limits<double>::infinity();
     for (double e : {sb02md_error, sb02od_error})
@@ -109,6 +110,7 @@ inline CarexRow evaluate_carex(const CarexExample& c, const qsddre::riccati::Car
     }
   }
   if (X_ref.size() == 0) return row;
+  row.X_ref = X_ref;
   if (ours.has_root()) row.our_error = max_relative_error(ours.X, X_ref);
   if (md.info == 0) row.sb02md_error = max_relative_error(md.X, X_ref);
   if (od.info == 0) row.sb02od_error = max_relative_error(od.X, X_ref);

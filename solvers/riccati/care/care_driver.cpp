@@ -103,8 +103,12 @@ CareSolution CareDriver::run(CareAlgorithm method, const Eigen::Ref<const Matrix
     if (root_computed) X = options.root == RootSign::Stabilizing ? sign_.stabilizing() : sign_.anti_stabilizing();
   }
   if (!root_computed) return solution;
-  if (method != CareAlgorithm::Schur && have_S_)  // the Schur kernel refines its own roots
-    solution.report.refinement_steps = refine(A, Q, options.kernel.max_refinement_steps, X);
+  // Newton refinement of every root, a step kept only if it halves the
+  // residual. The Schur kernel refines only the roots its residual check
+  // refuses, and a root it accepts can sit far above rounding level (CAREX
+  // 2.1, B = [1e-6; 0]: residual 1e-9 and error 5e-10 after the kernel, 1e-16
+  // after one more step; SciPy's balanced pencil reaches 2e-12).
+  if (have_S_) solution.report.refinement_steps += refine(A, Q, options.kernel.max_refinement_steps, X);
   solution.X = X;
   if (!have_S_) {  // pencil root of a CARE with singular R: no Riccati operator to bound it with
     solution.report.status = CareStatus::InaccurateResult;
@@ -164,8 +168,13 @@ int CareDriver::refine(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const
   };
   Matrix residual, next_residual, correction(X.rows(), X.cols());
   double norm = residual_of(X, residual);
+  // The residual's own rounding level (each of its terms formed to ~eps
+  // relative): below it a step only reshuffles rounding errors.
+  const double x_norm = X.norm();
+  const double rounding_level = 16.0 * std::numeric_limits<double>::epsilon() *
+                                (2.0 * A.norm() * x_norm + Q.norm() + x_norm * x_norm * S_.norm());
   int steps = 0;
-  for (int step = 1; step <= max_steps && norm > 0.0; ++step) {
+  for (int step = 1; step <= max_steps && norm > rounding_level; ++step) {
     const Matrix closed_loop_transposed = (A - S_ * X).transpose();
     if (!lyapunov_.solve(closed_loop_transposed, residual, correction).ok()) break;  // M D + D M^T + R = 0
     const Matrix candidate = X + 0.5 * (correction + correction.transpose());

@@ -10,8 +10,10 @@
 //   Pencil — generalized Schur form of the extended (2n + m) pencil
 //            (extended_pencil_care.hpp); never forms S to find the root;
 //   Sign   — matrix sign function of the Hamiltonian (sign_function_care.hpp);
-//            pencil and sign roots get up to kernel.max_refinement_steps Newton
-//            steps in correction form, each kept only if it halves the residual;
+//            every root (Schur, pencil, sign) then gets up to
+//            kernel.max_refinement_steps Newton steps in correction form while
+//            its residual is above rounding level, each kept only if it halves
+//            the residual;
 //   Auto   — Schur when R is well conditioned (rcond_1(R) >= min_rcond_r_for_schur),
 //            the pencil otherwise; when the first method's root fails (or its
 //            FERR exceeds the tolerance) the other one is tried; a success is
@@ -111,8 +113,8 @@ class CareDriver {
                    const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& R,
                    const CareDriverOptions& options);
 
-  /// Up to max_steps Newton steps in correction form on a pencil or sign
-  /// root (the Schur kernel refines its own); returns the steps kept.
+  /// Up to max_steps Newton steps in correction form on a root (any
+  /// method), while the residual is above its rounding level; returns the steps kept.
   int refine(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& Q, int max_steps, Matrix& X);
 
   CareSolver schur_;
