@@ -1,7 +1,7 @@
 """Finite-horizon Riccati solvers and the CARE, numpy in, numpy out.
 
     K, report = qsddre.riccati.solve(A, B, Q, R, F, horizon_s=2.0, solver="lyapunov-negative")
-    X, report = qsddre.riccati.care(A, B, Q, R, method="schur")
+    X, report = qsddre.riccati.care(A, B, Q, R, method="auto")
 
 solve() gives K(tf - horizon) of -dK/dt = Q + K A + A^T K - K B R^-1 B^T K,
 K(tf) = F (paper Eq. 15); care() a root of A^T X + X A - X B R^-1 B^T X + Q = 0
@@ -36,12 +36,19 @@ def solve(A, B, Q, R, F=None, horizon_s=None, solver=DEFAULT_SOLVER, options=Non
     return out["K"], out["report"]
 
 
-def care(A, B, Q, R, method="schur", root="stabilizing", X0=None, check=True):
-    """A root of the CARE (Eq. 16) and its report.
+def care(A, B, Q, R, method="auto", root="stabilizing", X0=None, check=True):
+    """A root of the CARE (Eq. 16) and its report, as riccati_solve's CARE path.
 
-    method: "schur" (ordered Schur form, Laub), "sign-function" (matrix sign
-    function of the Hamiltonian) or "newton" (Newton-Kleinman from X0, which
-    falls back to Schur); root: "stabilizing" or "anti-stabilizing".
+    method: "auto" (the Hamiltonian Schur method when R is well conditioned,
+    the extended-pencil QZ method otherwise, the other tried on refusal),
+    "schur", "pencil" (never forms B R^-1 B^T), "sign" (matrix sign function
+    of the Hamiltonian), all through the CARE driver, which needs Q and R only
+    symmetric (R nonsingular; an indefinite Q is a CARE like any other); or
+    "newton" (Newton-Kleinman from X0, falling back to Schur; R > 0, Q >= 0).
+    root: "stabilizing" or "anti-stabilizing". Every root's report carries
+    condition_number and forward_error_bound (FERR, the max-entry relative
+    error bound SLICOT's SB02QD computes); the driver's methods succeed only
+    when FERR <= 1e-6. Rejected data give status "invalid-input".
     """
     out = _core.care(A, B, Q, R, method, root, X0)
     if check:

@@ -12,8 +12,9 @@
 #include "python/src/numpy_arrays.hpp"
 #include "python/src/python_solver.hpp"
 #include "python/src/riccati_names.hpp"
+#include "solvers/riccati/care/care_condition.hpp"
+#include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
-#include "solvers/riccati/care/sign_function_care.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 
 namespace py = pybind11;
@@ -88,63 +89,107 @@ py::dict solve(const py::handle& A, const py::handle& B, const py::handle& Q, co
   return out;
 }
 
+/// The root's condition number and forward error bound (CareConditionEstimator,
+/// SB02QD's quantities), the fields every CARE report carries.
+void add_condition(const rc::CareConditionReport& c, py::dict& report) {
+  report["condition_number"] = 1.0 / c.reciprocal_condition;
+  report["forward_error_bound"] = c.forward_error_bound;
+  report["sep"] = c.sep;
+}
+
+void add_kernel_report(const rc::CareReport& r, py::dict& report) {
+  report["relative_residual"] = r.relative_residual;
+  report["rcond_u11"] = r.rcond_u11;
+  report["decoupled_groups"] = r.decoupled_groups;
+  report["repeated_groups"] = r.repeated_groups;
+  report["closed_loop_spectral_abscissa"] = r.closed_loop_spectral_abscissa;
+  report["iterations"] = r.iterations;
+  report["refinement_steps"] = r.refinement_steps;
+  report["fell_back"] = r.fell_back;
+  report["warm_started"] = r.warm_started;
+}
+
+/// The CARE driver (auto | schur | pencil | sign): riccati_solve's CARE path.
+/// Q and R need only be symmetric (R nonsingular); bad data come back as an
+/// input-error report with the driver's message.
+py::dict care_by_driver(const rc::DynamicProblem& problem, rc::CareAlgorithm method, rc::RootSign root,
+                        Eigen::MatrixXd& X) {
+  rc::CareDriverOptions options;
+  options.algorithm = method;
+  options.root = root;
+  rc::CareSolution solution;
+  std::string input_error;
+  {
+    py::gil_scoped_release release;
+    try {
+      rc::CareDriver driver;
+      solution = driver.solve(problem.A, problem.B, problem.Q, problem.R, options);
+    } catch (const std::invalid_argument& e) {
+      input_error = e.what();
+    }
+  }
+  if (!input_error.empty()) {  // the driver's data check: shapes, finite entries, symmetric Q and R
+    py::dict report;
+    report["status"] = "invalid-input";
+    report["ok"] = false;
+    report["input_error"] = true;
+    report["message"] = input_error;
+    return report;
+  }
+  py::dict report = status_entries(solution.report.status, solution.report.message);
+  add_kernel_report(solution.report, report);
+  add_condition(solution.condition, report);
+  report["method"] = std::string(rc::to_string(solution.method));
+  report["tried_both"] = solution.tried_both;
+  report["rcond_r"] = solution.rcond_r;
+  if (solution.ok()) X = solution.X;
+  return report;
+}
+
+/// Newton-Kleinman from X0 (falls back to the Schur method), on a problem
+/// validated like a finite-horizon one (R > 0, Q >= 0), with the root's
+/// condition number and FERR estimated afterwards.
+py::dict care_by_newton(const rc::DynamicProblem& problem, rc::RootSign root, const Eigen::MatrixXd& start,
+                        Eigen::MatrixXd& X) {
+  rc::RiccatiResult<Eigen::Dynamic> checked;
+  if (!rc::validate_problem(problem, 0.0, checked)) return status_entries(checked.status, checked.message);
+  if (start.rows() != X.rows() || start.cols() != X.cols())
+    throw ArrayConversionError("X0: is " + std::to_string(start.rows()) + "x" + std::to_string(start.cols()) +
+                               ", must be n x n (n = " + std::to_string(X.rows()) + " from A)");
+  rc::CareOptions options;
+  options.root = root;
+  rc::CareReport r;
+  rc::CareConditionReport condition;
+  {
+    py::gil_scoped_release release;
+    const Eigen::MatrixXd S = problem.B * problem.R.llt().solve(problem.B.transpose());  // R > 0 checked above
+    rc::CareSolver solver(problem.A.rows());
+    r = solver.solve_newton(problem.A, S, problem.Q, start, options, X);
+    if (r.ok()) condition = rc::CareConditionEstimator().estimate(problem.A, S, problem.Q, X);
+  }
+  py::dict report = status_entries(r.status, r.message);
+  add_kernel_report(r, report);
+  add_condition(condition, report);
+  report["method"] = "newton";
+  return report;
+}
+
 py::dict care(const py::handle& A, const py::handle& B, const py::handle& Q, const py::handle& R,
               const std::string& method, const std::string& root, const py::handle& X0) {
-  if (method != "schur" && method != "sign-function" && method != "newton")
+  const std::optional<rc::CareAlgorithm> algorithm = rc::care_algorithm_from_string(method);
+  if (!algorithm && method != "newton")
     throw std::invalid_argument("method: unknown CARE method '" + method +
-                                "'; valid choices: newton, schur, sign-function");
+                                "'; valid choices: auto, newton, pencil, schur, sign");
   if (root != "stabilizing" && root != "anti-stabilizing")
     throw std::invalid_argument("root: unknown root '" + root + "'; valid choices: anti-stabilizing, stabilizing");
   if (method == "newton" && X0.is_none())
     throw std::invalid_argument("method 'newton' needs X0, a start whose closed loop A - S X0 has the requested sign");
   const rc::DynamicProblem problem = problem_from(A, B, Q, R, py::none());
-  rc::RiccatiResult<Eigen::Dynamic> checked;
+  const rc::RootSign sign = root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing;
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(problem.A.rows(), problem.A.rows());
-  if (!rc::validate_problem(problem, 0.0, checked)) {
-    py::dict report = status_entries(checked.status, checked.message);
-    report["method"] = method;
-    report["root"] = root;
-    return py::dict(py::arg("X") = py::none(), py::arg("report") = report);
-  }
-  const Eigen::MatrixXd start = X0.is_none() ? Eigen::MatrixXd() : matrix_argument(X0, "X0");
-  if (method == "newton" && (start.rows() != X.rows() || start.cols() != X.cols()))
-    throw ArrayConversionError("X0: is " + std::to_string(start.rows()) + "x" + std::to_string(start.cols()) +
-                               ", must be n x n (n = " + std::to_string(X.rows()) + " from A)");
-  rc::CareOptions options;
-  options.root = root == "stabilizing" ? rc::RootSign::Stabilizing : rc::RootSign::AntiStabilizing;
-  py::dict report;
-  {
-    py::gil_scoped_release release;
-    const Eigen::MatrixXd S = problem.B * problem.R.llt().solve(problem.B.transpose());  // R > 0 checked above
-    if (method == "sign-function") {
-      rc::SignFunctionCare<Eigen::Dynamic> sign;
-      const rc::SignCareReport r = sign.solve(problem.A, S, problem.Q, options);
-      py::gil_scoped_acquire gil;
-      report = status_entries(r.status, r.message);
-      report["iterations"] = r.iterations;
-      report["relative_residual"] = options.root == rc::RootSign::Stabilizing ? r.stabilizing_relative_residual
-                                                                              : r.anti_stabilizing_relative_residual;
-      report["basis_conditioning"] = r.basis_conditioning;
-      report["least_squares_extraction"] = r.least_squares_extraction;
-      if (r.ok()) X = options.root == rc::RootSign::Stabilizing ? sign.stabilizing() : sign.anti_stabilizing();
-    } else {
-      rc::CareSolver solver(problem.A.rows());
-      const rc::CareReport r = method == "schur" ? solver.solve_schur(problem.A, S, problem.Q, options, X)
-                                                 : solver.solve_newton(problem.A, S, problem.Q, start, options, X);
-      py::gil_scoped_acquire gil;
-      report = status_entries(r.status, r.message);
-      report["relative_residual"] = r.relative_residual;
-      report["rcond_u11"] = r.rcond_u11;
-      report["decoupled_groups"] = r.decoupled_groups;
-      report["repeated_groups"] = r.repeated_groups;
-      report["closed_loop_spectral_abscissa"] = r.closed_loop_spectral_abscissa;
-      report["iterations"] = r.iterations;
-      report["refinement_steps"] = r.refinement_steps;
-      report["fell_back"] = r.fell_back;
-      report["warm_started"] = r.warm_started;
-    }
-  }
-  report["method"] = method;
+  py::dict report = algorithm ? care_by_driver(problem, *algorithm, sign, X)
+                              : care_by_newton(problem, sign, matrix_argument(X0, "X0"), X);
+  report["requested_method"] = method;
   report["root"] = root;
   const bool ok = report["ok"].cast<bool>() && X.allFinite();
   return py::dict(py::arg("X") = ok ? py::cast(X) : py::none(), py::arg("report") = report);

@@ -71,18 +71,31 @@ def test_layouts_and_dtypes_give_identical_results(orientation_problem):
     np.testing.assert_array_equal(qsddre.riccati.solve(A.tolist(), B, Q, R, F, horizon_s=HORIZON_S)[0], K)
 
 
-def test_care_agrees_with_riccati_solve_root_to_the_last_bit(problem_files, orientation_problem):
+def stderr_value(err, key):
+    """The value of riccati_solve's 'key: value' report line."""
+    return next(line.split(": ", 1)[1] for line in err.splitlines() if line.startswith(key + ": "))
+
+
+@pytest.mark.parametrize("method", ["auto", "schur", "pencil", "sign"])
+def test_care_agrees_with_riccati_solve_root_to_the_last_bit(problem_files, orientation_problem, method):
     A, B, Q, R, _ = orientation_problem
     files = {k: v for k, v in problem_files.items() if k != "F"}
     for root in ("stabilizing", "anti-stabilizing"):
-        code, out, err = binary_K(files, "steady-state", None, "--root", root)
+        code, out, err = binary_K(files, "steady-state", None, "--root", root, "--method", method)
         assert code == 0, err
-        X, report = qsddre.riccati.care(A, B, Q, R, method="schur", root=root)
-        assert report["ok"] and report["root"] == root
+        X, report = qsddre.riccati.care(A, B, Q, R, method=method, root=root)
+        assert report["ok"] and report["root"] == root and report["requested_method"] == method
         np.testing.assert_array_equal(X, matrix_text(out))
+        assert stderr_value(err, "method").startswith(report["method"] + " ")
+        for key in ("condition_number", "forward_error_bound", "sep", "rcond_r"):
+            if np.isnan(report[key]):  # not computed: riccati_solve omits the line
+                assert not any(line.startswith(key + ": ") for line in err.splitlines()), key
+                continue
+            # riccati_solve prints %.6g: the same estimate, rounded to 6 digits.
+            assert f"{report[key]:.6g}" == stderr_value(err, key), key
 
 
-@pytest.mark.parametrize("method", ["schur", "sign-function", "newton"])
+@pytest.mark.parametrize("method", ["auto", "schur", "pencil", "sign", "newton"])
 def test_care_against_scipy(orientation_problem, method):
     A, B, Q, R, _ = orientation_problem
     reference = scipy.linalg.solve_continuous_are(A, B, Q, R)
@@ -93,6 +106,40 @@ def test_care_against_scipy(orientation_problem, method):
     # residuals ~1e-15): 1e-10 relative leaves 5 digits for its conditioning.
     assert np.linalg.norm(X - reference) <= 1e-10 * np.linalg.norm(reference)
     assert report["relative_residual"] < 1e-12  # the method's own check passed well below its 1e-8 bound
+    # Every root carries its error bound; here well below the driver's 1e-6 acceptance.
+    assert 0 < report["forward_error_bound"] < 1e-6 and report["condition_number"] >= 1
+
+
+@pytest.mark.parametrize("method", ["auto", "schur", "pencil", "sign"])
+def test_indefinite_q_is_a_care_like_any_other(method):
+    # Two decoupled scalar CAREs 2 a x - x^2 + q = 0 (b = r = 1): x = a +- sqrt(a^2 + q),
+    # the first with q = -0.5 < 0 (a = 1), the second q = 1 (a = -2).
+    A = np.diag([1.0, -2.0])
+    Q = np.diag([-0.5, 1.0])
+    for root, sign in (("stabilizing", 1.0), ("anti-stabilizing", -1.0)):
+        X, report = qsddre.riccati.care(A, np.eye(2), Q, np.eye(2), method=method, root=root)
+        expected = np.diag([1.0 + sign * np.sqrt(0.5), -2.0 + sign * np.sqrt(5.0)])
+        # A condition number ~1 problem: the error is rounding, FERR bounds it.
+        assert np.abs(X - expected).max() <= max(1e-14, report["forward_error_bound"]) * np.abs(expected).max()
+    with pytest.raises(qsddre.RiccatiInputError, match="Q"):
+        # Newton-Kleinman keeps the finite-horizon solvers' requirement Q >= 0.
+        qsddre.riccati.care(A, np.eye(2), Q, np.eye(2), method="newton", X0=np.eye(2) * 3)
+
+
+def test_care_input_errors_have_riccati_solves_text(tmp_path, problem_files, orientation_problem):
+    from conftest import save_matrix
+    A, B, Q, R, _ = orientation_problem
+    Qbad = Q + np.triu(np.ones((6, 6)), 1)
+    files = {k: v for k, v in problem_files.items() if k != "F"}
+    files["Q"] = save_matrix(tmp_path / "bad_Q.txt", Qbad)
+    code, _, err = binary_K(files, "steady-state", None)
+    assert code == 2
+    with pytest.raises(qsddre.RiccatiInputError) as caught:
+        qsddre.riccati.care(A, B, Qbad, R)
+    assert caught.value.report["status"] == "invalid-input"
+    assert err.strip() == f"riccati_solve: {caught.value.report['message']}"
+    _, report = qsddre.riccati.care(A, B, Qbad, R, check=False)
+    assert report["input_error"] and not report["ok"]
 
 
 def test_steady_state_is_the_care_root(orientation_problem):
@@ -161,7 +208,7 @@ def test_nan_inf_and_shapes_are_named(orientation_problem):
         qsddre.riccati.solve(A, B, Q, R, F)
     with pytest.raises(ValueError, match=r"^options: unknown key 'max_stepz'; valid keys: "):
         qsddre.riccati.solve(A, B, Q, R, F, horizon_s=1.0, options={"max_stepz": 1})
-    with pytest.raises(ValueError, match=r"^method: unknown CARE method 'qz'; valid choices: newton, schur"):
+    with pytest.raises(ValueError, match=r"^method: unknown CARE method 'qz'; valid choices: auto, newton, pencil, schur, sign$"):
         qsddre.riccati.care(A, B, Q, R, method="qz")
 
 
