@@ -38,6 +38,7 @@
 #include "experiments/core/plugin_arguments.hpp"
 #include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/kernel_status.hpp"
 #include "solvers/riccati/solver_options.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 
@@ -122,12 +123,7 @@ int solve_care(const rc::DynamicProblem& p, rc::RootSign root, rc::CareAlgorithm
   if (solution.method == rc::CareAlgorithm::Schur)
     std::fprintf(stderr, "decoupled_groups: %d (%d copied from an identical group)\nnewton_refinement_steps: %d\n",
                  report.decoupled_groups, report.repeated_groups, report.refinement_steps);
-  rc::RiccatiDiagnostics d;
-  d.relative_residual = d.care_relative_residual = report.relative_residual;
-  d.rcond_u11 = report.rcond_u11;
-  d.closed_loop_spectral_abscissa = report.closed_loop_spectral_abscissa;
-  d.iterations = report.iterations;
-  print_diagnostics(d);
+  print_diagnostics(rc::to_riccati_diagnostics(report));
   if (!report.ok()) return kNumericalFailure;
   X = solution.X;
   return kSuccess;
