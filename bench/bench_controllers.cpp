@@ -20,7 +20,7 @@ namespace {
 const std::vector<Eigen::VectorXd>& trajectory_states() {
   static const std::vector<Eigen::VectorXd> states = [] {
     qe::Scenario s = qe::load_scenario(qe::builtin_scenario_directory() / "regulation.json");
-    s.final_time_s = s.controller.final_time_s = 1.2;
+    s.final_time_s = s.controller.sddre.final_time_s = 1.2;
     s.log_rate_hz = 1000.0;
     const qe::FlightOutcome f = qe::fly(s, "sddre");
     std::vector<Eigen::VectorXd> out;
@@ -32,7 +32,7 @@ const std::vector<Eigen::VectorXd>& trajectory_states() {
 
 void sddre_step(benchmark::State& state, const std::string& solver, bool warm) {
   qe::Scenario s = qe::load_scenario(qe::builtin_scenario_directory() / "regulation.json");
-  s.controller.translation_solver = s.controller.orientation_solver = solver;
+  s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = solver;
   auto controller = qc::controller_registry().create("sddre", s.controller);
   const auto& states = trajectory_states();
   Eigen::VectorXd diagnostics(static_cast<Eigen::Index>(controller->diagnostic_names().size()));
@@ -52,7 +52,7 @@ void sddre_step(benchmark::State& state, const std::string& solver, bool warm) {
 
 void cobra_10s(benchmark::State& state) {
   qe::Scenario s = qe::load_scenario(qe::builtin_scenario_directory() / "cobra.json");
-  s.controller.translation_solver = s.controller.orientation_solver = "lyapunov-negative";
+  s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = "lyapunov-negative";
   s.integrator = "rk4";
   double wall = 0.0;
   long failures = 0;

@@ -77,8 +77,8 @@ std::string scenario_help(int argc, char** argv, std::filesystem::path file) {
     const Scenario s = load_scenario(file);
     os << "  " << s.name << ": " << s.description << "\n  controllers " << joined(s.controllers) << "; tf_s "
        << s.final_time_s << ", control " << s.control_rate_hz << " Hz, log " << s.log_rate_hz << " Hz, integrator "
-       << s.integrator << "; SDDRE solvers " << s.controller.translation_solver << " / "
-       << s.controller.orientation_solver << "; target (" << s.target.position_m.transpose() << ") m"
+       << s.integrator << "; SDDRE solvers " << s.controller.sddre.translation_solver << " / "
+       << s.controller.sddre.orientation_solver << "; target (" << s.target.position_m.transpose() << ") m"
        << (s.controller.pitch_override.enabled ? "; pitch override" : "")
        << (s.variants.empty() ? "" : "; variants " + joined(s.variants)) << "\n";
   } catch (const InputError& e) {
@@ -107,9 +107,9 @@ void apply_overrides(const ExperimentOptions& o, Scenario& s) {
     reading->apply(s.controller);
     s.variants.push_back(v);
   }
-  if (!o.solver.empty()) s.controller.translation_solver = s.controller.orientation_solver = o.solver;
-  if (!o.translation_solver.empty()) s.controller.translation_solver = o.translation_solver;
-  if (!o.orientation_solver.empty()) s.controller.orientation_solver = o.orientation_solver;
+  if (!o.solver.empty()) s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = o.solver;
+  if (!o.translation_solver.empty()) s.controller.sddre.translation_solver = o.translation_solver;
+  if (!o.orientation_solver.empty()) s.controller.sddre.orientation_solver = o.orientation_solver;
   if (!o.integrator.empty()) s.integrator = o.integrator;
   if (!o.controllers.empty()) s.controllers = o.controllers;
   validate_names(s, "after command-line overrides");
@@ -165,8 +165,8 @@ int run_experiment_main(int argc, char** argv, const ExperimentSpec& spec, const
 
   err << spec.name << ": scenario=" << options.scenario_file.string() << " out=" << options.out_dir.string()
       << " controllers=" << joined(scenario.controllers)
-      << " translation_solver=" << scenario.controller.translation_solver
-      << " orientation_solver=" << scenario.controller.orientation_solver << " integrator=" << scenario.integrator
+      << " translation_solver=" << scenario.controller.sddre.translation_solver
+      << " orientation_solver=" << scenario.controller.sddre.orientation_solver << " integrator=" << scenario.integrator
       << " tf_s=" << scenario.final_time_s << " control_rate_hz=" << scenario.control_rate_hz
       << " log_rate_hz=" << scenario.log_rate_hz
       << (scenario.variants.empty() ? "" : " variants=" + joined(scenario.variants)) << (options.quick ? " quick" : "")

@@ -92,7 +92,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   s.target.yaw_rad = target.number("yaw_rad");
 
   s.final_time_s = top.positive("tf_s");
-  s.controller.final_time_s = s.final_time_s;
+  s.controller.sddre.final_time_s = s.final_time_s;
   s.control_rate_hz = top.positive("control_rate_hz");
   s.log_rate_hz = top.positive("log_rate_hz");
   if (s.log_rate_hz > s.control_rate_hz)
@@ -104,10 +104,10 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
 
   const JsonNode sddre = top.object("sddre");
   sddre.allow_only({"translation_solver", "orientation_solver", "translation", "orientation", "solver_options"});
-  s.controller.translation_solver = sddre.string("translation_solver");
-  s.controller.orientation_solver = sddre.string("orientation_solver");
-  s.controller.translation = read_weights(sddre.object("translation"));
-  s.controller.orientation = read_weights(sddre.object("orientation"));
+  s.controller.sddre.translation_solver = sddre.string("translation_solver");
+  s.controller.sddre.orientation_solver = sddre.string("orientation_solver");
+  s.controller.sddre.translation = read_weights(sddre.object("translation"));
+  s.controller.sddre.orientation = read_weights(sddre.object("orientation"));
   if (sddre.has("solver_options")) s.solver_option_settings = read_solver_option_settings(sddre, "solver_options");
 
   const JsonNode pd = top.object("pd");
@@ -167,8 +167,8 @@ std::vector<riccati::SolverOptionSetting> read_solver_option_settings(const Json
 
 void apply_solver_option_settings(Scenario& s, std::string_view where) {
   try {
-    riccati::apply_solver_options(s.controller.solver_options, s.solver_option_settings,
-                                  {s.controller.translation_solver, s.controller.orientation_solver});
+    riccati::apply_solver_options(s.controller.sddre.solver_options, s.solver_option_settings,
+                                  {s.controller.sddre.translation_solver, s.controller.sddre.orientation_solver});
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string(where) + ": " + e.what());
   }
@@ -182,8 +182,8 @@ void validate_names(const Scenario& s, std::string_view source) {
   };
   for (std::size_t i = 0; i < s.controllers.size(); ++i)
     check("/controllers/" + std::to_string(i), s.controllers[i], control::controller_registry());
-  check("/sddre/translation_solver", s.controller.translation_solver, riccati::riccati_solver_registry());
-  check("/sddre/orientation_solver", s.controller.orientation_solver, riccati::riccati_solver_registry());
+  check("/sddre/translation_solver", s.controller.sddre.translation_solver, riccati::riccati_solver_registry());
+  check("/sddre/orientation_solver", s.controller.sddre.orientation_solver, riccati::riccati_solver_registry());
   check("/integrator", s.integrator, ode::integrator_registry());
 }
 

@@ -83,7 +83,7 @@ void validate_names(const Scenario& scenario, std::string_view source);
 [[nodiscard]] std::vector<riccati::SolverOptionSetting> read_solver_option_settings(const JsonNode& node,
                                                                                     std::string_view key);
 
-/// Applies scenario.solver_option_settings to scenario.controller.solver_options
+/// Applies scenario.solver_option_settings to scenario.controller.sddre.solver_options
 /// after checking that both SDDRE solvers declare each key; InputError
 /// ("<where>: solver option k=v: ...") otherwise.
 void apply_solver_option_settings(Scenario& scenario, std::string_view where);

@@ -86,7 +86,7 @@ void read_solver_options(const JsonNode& top, Campaign& c) {
   if (solvers.empty() && !settings.empty())
     top.fail("/solver_options", "the campaign flies no sddre/<solver> to take solver options");
   try {
-    riccati::apply_solver_options(c.scenario.controller.solver_options, settings, solvers);
+    riccati::apply_solver_options(c.scenario.controller.sddre.solver_options, settings, solvers);
   } catch (const std::invalid_argument& e) {
     top.fail("/solver_options", e.what());
   }

@@ -134,8 +134,9 @@ RunRecord fly_case(const Campaign& c, long index, std::size_t controller, Flight
   Scenario s = c.scenario;
   s.initial = k.initial;
   s.controller.plant = k.controller_model;  // the controller's (mismatched) model
-  s.controller.max_consecutive_solver_failures = c.max_consecutive_solver_failures;
-  if (!entry.solver.empty()) s.controller.translation_solver = s.controller.orientation_solver = entry.solver;
+  s.controller.sddre.max_consecutive_solver_failures = c.max_consecutive_solver_failures;
+  if (!entry.solver.empty())
+    s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = entry.solver;
 
   FlightConditions conditions;
   conditions.plant_parameters = c.scenario.controller.plant;  // the true plant

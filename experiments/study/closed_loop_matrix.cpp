@@ -26,7 +26,7 @@ Eigen::MatrixXd gain(const riccati::DynamicProblem& p, const Eigen::MatrixXd& K)
 std::pair<double, double> gain_difference_along(const Scenario& s, const TimeSeries& series,
                                                 const std::string& solver_name, int samples) {
   auto& registry = riccati::riccati_solver_registry();
-  auto solver = registry.create<riccati::DynamicRiccatiSolver>(solver_name, s.controller.solver_options);
+  auto solver = registry.create<riccati::DynamicRiccatiSolver>(solver_name, s.controller.sddre.solver_options);
   const std::size_t t_col = series.column_index("t_s");
   struct Worst {
     double difference = 0.0, scale = 0.0;
@@ -81,7 +81,7 @@ std::vector<MatrixRow> run_closed_loop_matrix(const Scenario& scenario, const Ma
   for (const auto& solver : options.solvers) {
     for (const auto& integrator : options.integrators) {
       Scenario s = scenario;
-      s.controller.translation_solver = s.controller.orientation_solver = solver;
+      s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = solver;
       s.integrator = integrator;
       const FlightOutcome flown = fly(s, "sddre");
       MatrixRow row;

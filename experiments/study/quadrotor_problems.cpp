@@ -35,7 +35,7 @@ quadrotor::QuaternionState logged_quaternion_state(const TimeSeries& series, std
 
 std::vector<SampledState> states_along_flight(const Scenario& scenario, const FlightSampling& sampling) {
   Scenario s = scenario;
-  s.controller.translation_solver = s.controller.orientation_solver = "lyapunov-negative";
+  s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = "lyapunov-negative";
   s.log_rate_hz = s.control_rate_hz;  // every control step: the sample is the state at the requested time
   double last_s = sampling.peak_pitch ? sampling.peak_pitch_search_until_s : 0.0;
   for (double t : sampling.times_s) last_s = std::max(last_s, t);
@@ -69,9 +69,10 @@ std::vector<SampledState> states_along_flight(const Scenario& scenario, const Fl
 SubsystemProblems subsystem_problems_at(const Scenario& s, const quadrotor::QuaternionState& x_logged) {
   quadrotor::QuaternionState x = x_logged;
   if (x(qs::kQuaternion) < 0.0) x.segment<4>(qs::kQuaternion) *= -1.0;
-  const auto& c = s.controller;
-  const auto t = quadrotor::translation_sdc(c.plant, x, c.sdc);
-  const auto o = quadrotor::orientation_sdc(c.plant, x, c.sdc);
+  const auto& plant = s.controller.plant;
+  const auto& c = s.controller.sddre;
+  const auto t = quadrotor::translation_sdc(plant, x, c.sdc);
+  const auto o = quadrotor::orientation_sdc(plant, x, c.sdc);
   return {{t.state_matrix, t.input_matrix, c.translation.state_weight, c.translation.input_weight,
            c.translation.terminal_weight},
           {o.state_matrix, o.input_matrix, c.orientation.state_weight, c.orientation.input_weight,

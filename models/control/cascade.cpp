@@ -5,10 +5,11 @@
 
 namespace qsddre::control {
 
-CascadeSetpoint cascade_setpoint(const ControllerOptions& options, double t_s, const Eigen::Vector3d& u,
-                                 const Eigen::Vector3d& thrust_axis, double yaw_des_rad) {
-  const double m = options.plant.mass_kg;
-  const double g = options.plant.gravity_m_per_s2;
+CascadeSetpoint cascade_setpoint(const quadrotor::QuadrotorParameters& plant, const PitchOverride& pitch_override,
+                                 double t_s, const Eigen::Vector3d& u, const Eigen::Vector3d& thrust_axis,
+                                 double yaw_des_rad) {
+  const double m = plant.mass_kg;
+  const double g = plant.gravity_m_per_s2;
   const Eigen::Vector3d specific_force = u + g * Eigen::Vector3d::UnitZ();
   CascadeSetpoint s;
   s.yaw_des_rad = yaw_des_rad;
@@ -23,8 +24,8 @@ CascadeSetpoint cascade_setpoint(const ControllerOptions& options, double t_s, c
   const double force_norm = specific_force.norm();
   // Eq. (27); the asin argument is bounded by 1 in exact arithmetic, clamped for round-off.
   s.roll_des_rad = force_norm > 0.0 ? std::asin(std::clamp((u.x() * sn - u.y() * c) / force_norm, -1.0, 1.0)) : 0.0;
-  if (options.pitch_override.active(t_s)) {  // Section 7.2: replaces Eq. (26)
-    s.pitch_des_rad = options.pitch_override.pitch_rad;
+  if (pitch_override.active(t_s)) {  // Section 7.2: replaces Eq. (26)
+    s.pitch_des_rad = pitch_override.pitch_rad;
     s.pitch_override_active = true;
   }
   return s;

@@ -14,9 +14,19 @@
 
 #include <Eigen/Core>
 
-#include "models/control/controller_options.hpp"
+#include "models/quadrotor/parameters.hpp"
 
 namespace qsddre::control {
+
+/// Cobra manoeuvre (Section 7.2): theta_des = pitch_rad replaces Eq. (26)
+/// for start_s <= t <= end_s.
+struct PitchOverride {
+  bool enabled = false;
+  double start_s = 1.0;
+  double end_s = 1.35;
+  double pitch_rad = 1.5707963267948966;
+  [[nodiscard]] bool active(double t_s) const { return enabled && t_s >= start_s && t_s <= end_s; }
+};
 
 struct CascadeSetpoint {
   double thrust_n = 0.0;
@@ -26,8 +36,9 @@ struct CascadeSetpoint {
   bool pitch_override_active = false;
 };
 
-/// thrust_axis is R3 of the current attitude (world frame).
-[[nodiscard]] CascadeSetpoint cascade_setpoint(const ControllerOptions& options, double t_s,
+/// thrust_axis is R3 of the current attitude (world frame); plant gives m and g.
+[[nodiscard]] CascadeSetpoint cascade_setpoint(const quadrotor::QuadrotorParameters& plant,
+                                               const PitchOverride& pitch_override, double t_s,
                                                const Eigen::Vector3d& acceleration_command_m_per_s2,
                                                const Eigen::Vector3d& thrust_axis, double yaw_des_rad);
 

@@ -11,17 +11,18 @@ namespace {
 void add_builtins(ControllerRegistry& registry) {
   using Options = ControllerOptions;
   registry.add("pd", "PD baseline of Section 7.1 on the Euler-angle model, through the cascade",
-               [](const Options& o) { return std::make_unique<EulerPdController>(o); });
-  registry.add("sddre", "quaternion SDDRE cascade of Section 6 (Eqs. 25-28), finite horizon tf - t",
-               [](const Options& o) { return std::make_unique<SddreController>("sddre", o); });
+               [](const Options& o) { return std::make_unique<EulerPdController>(o.plant, o.pd, o.pitch_override); });
+  registry.add(
+      "sddre", "quaternion SDDRE cascade of Section 6 (Eqs. 25-28), finite horizon tf - t",
+      [](const Options& o) { return std::make_unique<SddreController>("sddre", o.plant, o.sddre, o.pitch_override); });
   registry.add("sdre", "the same cascade with the infinite-horizon steady-state solver on both subsystems",
                [](const Options& o) {
-                 Options steady = o;
+                 SddreOptions steady = o.sddre;
                  steady.translation_solver = steady.orientation_solver = "steady-state";
-                 return std::make_unique<SddreController>("sdre", steady);
+                 return std::make_unique<SddreController>("sdre", o.plant, steady, o.pitch_override);
                });
   registry.add("smc", "sliding-mode baseline of Section 7.1 on the Euler-angle model, through the cascade",
-               [](const Options& o) { return std::make_unique<EulerSmcController>(o); });
+               [](const Options& o) { return std::make_unique<EulerSmcController>(o.plant, o.smc, o.pitch_override); });
 }
 
 }  // namespace

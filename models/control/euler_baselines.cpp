@@ -67,10 +67,10 @@ std::vector<std::string> EulerPdController::diagnostic_names() const {
 ControlCommand EulerPdController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
                                              const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
   const EulerView v = view(state);
-  const auto& g = options_.pd;
+  const PdGains& g = gains_;
   const Eigen::Vector3d u_t = -g.kp_translation.cwiseProduct(v.position - reference.position_m) -
                               g.kd_translation.cwiseProduct(v.velocity - reference.velocity_m_per_s);
-  const CascadeSetpoint s = cascade_setpoint(options_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
+  const CascadeSetpoint s = cascade_setpoint(plant_, pitch_override_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
   ControlCommand command;
   command.thrust_n = s.thrust_n;
   command.torque_nm =
@@ -86,8 +86,8 @@ std::vector<std::string> EulerSmcController::diagnostic_names() const {
 ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
                                               const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
   const EulerView v = view(state);
-  const auto& g = options_.smc;
-  const auto& plant = options_.plant;
+  const SmcGains& g = gains_;
+  const quadrotor::QuadrotorParameters& plant = plant_;
   const double sign = g.tanh_sign == SmcTanhSign::Minus ? -1.0 : 1.0;
   // s = e' + Lambda e (or, read literally, e + Lambda e).
   const auto surface = [&](const Eigen::Vector3d& e, const Eigen::Vector3d& e_rate, const Eigen::Vector3d& lambda) {
@@ -100,7 +100,7 @@ ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const
                                   sign * plant.mass_kg * g.k_translation.cwiseProduct(tanh_of(s_t, g.boundary_layer));
   const Eigen::Vector3d u_t =
       g.translation_output == SmcTranslationOutput::DividedByMass ? Eigen::Vector3d(force_n / plant.mass_kg) : force_n;
-  const CascadeSetpoint s = cascade_setpoint(options_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
+  const CascadeSetpoint s = cascade_setpoint(plant, pitch_override_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
   // Orientation: s_o = eta' + Lambda_o e_o; alpha = eta''_cmd = -/+ K_o tanh(s_o / sigma);
   // tau_B = nu2 x J nu2 + J (W' eta' + W alpha)  (= W^-T (C eta' + J_c alpha)).
   // With SmcOrientationUnits::Torque the K_o term is a generalised torque outside J_c:

@@ -29,14 +29,20 @@
 // Near pitch = +-90 deg W^-1 does not exist: the Euler plant stops the run
 // (euler-singularity) before the controller is asked there.
 
+#include "models/control/cascade.hpp"
 #include "models/control/controller.hpp"
-#include "models/control/controller_options.hpp"
+#include "models/control/pd_gains.hpp"
+#include "models/control/smc_gains.hpp"
+#include "models/quadrotor/parameters.hpp"
 
 namespace qsddre::control {
 
 class EulerPdController final : public Controller {
  public:
-  explicit EulerPdController(const ControllerOptions& options) : options_(options) {}
+  /// plant: the controller's model (m and g of the cascade).
+  EulerPdController(const quadrotor::QuadrotorParameters& plant, const PdGains& gains,
+                    const PitchOverride& pitch_override = {})
+      : plant_(plant), gains_(gains), pitch_override_(pitch_override) {}
   [[nodiscard]] std::string_view name() const override { return "pd"; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
   [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
@@ -46,12 +52,17 @@ class EulerPdController final : public Controller {
                             Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
-  ControllerOptions options_;
+  quadrotor::QuadrotorParameters plant_;
+  PdGains gains_;
+  PitchOverride pitch_override_;
 };
 
 class EulerSmcController final : public Controller {
  public:
-  explicit EulerSmcController(const ControllerOptions& options) : options_(options) {}
+  /// plant: the controller's model (m, g, drag D and inertia J of the law).
+  EulerSmcController(const quadrotor::QuadrotorParameters& plant, const SmcGains& gains,
+                     const PitchOverride& pitch_override = {})
+      : plant_(plant), gains_(gains), pitch_override_(pitch_override) {}
   [[nodiscard]] std::string_view name() const override { return "smc"; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
   [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
@@ -61,7 +72,9 @@ class EulerSmcController final : public Controller {
                             Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
-  ControllerOptions options_;
+  quadrotor::QuadrotorParameters plant_;
+  SmcGains gains_;
+  PitchOverride pitch_override_;
 };
 
 }  // namespace qsddre::control

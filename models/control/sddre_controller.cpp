@@ -75,9 +75,12 @@ Eigen::Vector3d SddreController::Subsystem::input(const Vector6d& x) const {
   return -input_weight_inverse * problem.B.transpose() * gain_matrix * x;
 }
 
-SddreController::SddreController(std::string name, const ControllerOptions& options)
+SddreController::SddreController(std::string name, const quadrotor::QuadrotorParameters& plant,
+                                 const SddreOptions& options, const PitchOverride& pitch_override)
     : name_(std::move(name)),
+      plant_(plant),
       options_(options),
+      pitch_override_(pitch_override),
       translation_("translation", options_.translation_solver, options_.translation, options_.solver_options),
       orientation_("orientation", options_.orientation_solver, options_.orientation, options_.solver_options) {
   reset();
@@ -116,7 +119,7 @@ ControlCommand SddreController::do_compute(double t_s, const Eigen::Ref<const Ei
                                            const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
   quadrotor::QuaternionState x = state;
   ++steps_;
-  const auto& plant = options_.plant;
+  const auto& plant = plant_;
   const double horizon_s = std::max(options_.final_time_s - t_s, 0.0);  // at/after tf: K = F
 
   // 1. Translation subsystem, Eq. (25).
@@ -130,7 +133,8 @@ ControlCommand SddreController::do_compute(double t_s, const Eigen::Ref<const Ei
 
   // 2. Thrust and desired attitude, Eqs. (26), (27), (5).
   Quaternion q = x.segment<4>(qs::kQuaternion);
-  const CascadeSetpoint setpoint = cascade_setpoint(options_, t_s, u_t, quadrotor::thrust_axis(q), reference.yaw_rad);
+  const CascadeSetpoint setpoint =
+      cascade_setpoint(plant_, pitch_override_, t_s, u_t, quadrotor::thrust_axis(q), reference.yaw_rad);
   const Quaternion q_des = quadrotor::quaternion_from_euler(
       Eigen::Vector3d(setpoint.roll_des_rad, setpoint.pitch_des_rad, setpoint.yaw_des_rad));
 

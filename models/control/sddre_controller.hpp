@@ -32,8 +32,10 @@
 #include <memory>
 #include <string>
 
+#include "models/control/cascade.hpp"
 #include "models/control/controller.hpp"
-#include "models/control/controller_options.hpp"
+#include "models/control/sddre_options.hpp"
+#include "models/quadrotor/parameters.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/finite_horizon/riccati_solve_stats.hpp"
 
@@ -50,9 +52,12 @@ struct SddreCounters {
 
 class SddreController final : public Controller {
  public:
-  /// name is the registered name ("sddre" or "sdre"); throws UnknownNameError
-  /// for an unknown solver name and std::invalid_argument for unusable options.
-  SddreController(std::string name, const ControllerOptions& options);
+  /// name is the registered name ("sddre" or "sdre"); plant is the
+  /// controller's model (the SDC factorisations and the cascade). Throws
+  /// UnknownNameError for an unknown solver name and std::invalid_argument for
+  /// unusable options.
+  SddreController(std::string name, const quadrotor::QuadrotorParameters& plant, const SddreOptions& options,
+                  const PitchOverride& pitch_override = {});
 
   [[nodiscard]] std::string_view name() const override { return name_; }
   [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Quaternion; }
@@ -95,7 +100,9 @@ class SddreController final : public Controller {
   };
 
   std::string name_;
-  ControllerOptions options_;
+  quadrotor::QuadrotorParameters plant_;
+  SddreOptions options_;
+  PitchOverride pitch_override_;
   Subsystem translation_;
   Subsystem orientation_;
   long steps_ = 0;

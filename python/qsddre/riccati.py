@@ -18,7 +18,7 @@ _core = _qsddre.riccati
 Solver = _core.Solver
 """Base class of a solver written in Python: override solve(A, B, Q, R, F, horizon_s) -> K."""
 
-DEFAULT_SOLVER = "lyapunov-negative"  # the controllers' default (models/control/controller_options.hpp)
+DEFAULT_SOLVER = "lyapunov-negative"  # the SDDRE's default (models/control/sddre_options.hpp)
 
 
 def solve(A, B, Q, R, F=None, horizon_s=None, solver=DEFAULT_SOLVER, options=None, check=True):

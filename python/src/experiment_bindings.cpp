@@ -48,9 +48,9 @@ py::dict fly(const py::handle& scenario_argument, const std::string& controller,
              const std::optional<std::string>& orientation_solver, const std::optional<std::string>& integrator,
              bool csv) {
   qe::Scenario scenario = scenario_from(scenario_argument);
-  if (solver) scenario.controller.translation_solver = scenario.controller.orientation_solver = *solver;
-  if (translation_solver) scenario.controller.translation_solver = *translation_solver;
-  if (orientation_solver) scenario.controller.orientation_solver = *orientation_solver;
+  if (solver) scenario.controller.sddre.translation_solver = scenario.controller.sddre.orientation_solver = *solver;
+  if (translation_solver) scenario.controller.sddre.translation_solver = *translation_solver;
+  if (orientation_solver) scenario.controller.sddre.orientation_solver = *orientation_solver;
   if (integrator) scenario.integrator = *integrator;
   scenario.controllers = {controller};
   qe::validate_names(scenario, "fly()");

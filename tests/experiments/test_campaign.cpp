@@ -95,20 +95,20 @@ TEST(CampaignSampling, ACaseDependsOnlyOnSeedAndIndex) {
 // declare is refused naming it.
 TEST(CampaignSolverOptions, ReachTheFlownSolversAndTheResolvedCampaign) {
   const Campaign defaults = standard(1);
-  EXPECT_EQ(defaults.scenario.controller.solver_options.care_method, riccati::CareMethod::SignFunction);
+  EXPECT_EQ(defaults.scenario.controller.sddre.solver_options.care_method, riccati::CareMethod::SignFunction);
   CampaignOverrides overrides;
   overrides.runs = 1;
   overrides.quick = true;
   overrides.solver_options = {"care_method=schur"};
   const Campaign c = load_campaign(builtin_campaign_directory() / "standard.json", overrides);
-  EXPECT_EQ(c.scenario.controller.solver_options.care_method, riccati::CareMethod::Schur);
+  EXPECT_EQ(c.scenario.controller.sddre.solver_options.care_method, riccati::CareMethod::Schur);
   EXPECT_NE(c.resolved_json.find("\"care_method\": \"schur\""), std::string::npos);
   EXPECT_NE(c.resolved_json, defaults.resolved_json);
   overrides.solver_options = {"max_step_s=1e-3"};  // declared by backward-rk4, not by the lyapunov-* solvers flown
   EXPECT_THROW((void)load_campaign(builtin_campaign_directory() / "standard.json", overrides), InputError);
   overrides.controllers = {"sddre/backward-rk4"};
   const Campaign rk4 = load_campaign(builtin_campaign_directory() / "standard.json", overrides);
-  EXPECT_EQ(rk4.scenario.controller.solver_options.max_step_s, 1e-3);
+  EXPECT_EQ(rk4.scenario.controller.sddre.solver_options.max_step_s, 1e-3);
 }
 
 TEST(CampaignRun, SameCaseSameRecordAndTheLineRoundTrips) {

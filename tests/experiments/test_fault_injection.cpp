@@ -37,7 +37,7 @@ std::string faulty_solver(long first, long count) {
 
 Scenario regulation(double tf_s) {
   Scenario s = load_scenario(builtin_scenario_directory() / "regulation.json");
-  s.final_time_s = s.controller.final_time_s = tf_s;
+  s.final_time_s = s.controller.sddre.final_time_s = tf_s;
   return s;
 }
 
@@ -94,7 +94,7 @@ TEST(FaultInjectionSolver, FailsExactlyTheScheduledCallsAndPassesTheOthersThroug
 TEST(SddreFailurePolicy, HoldsTheLastGoodGainAndCountsEachFailure) {
   Scenario s = regulation(10.0);
   auto reference = control::controller_registry().create("sddre", s.controller);
-  s.controller.translation_solver = s.controller.orientation_solver = faulty_solver(3, 2);
+  s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = faulty_solver(3, 2);
   auto faulty = control::controller_registry().create("sddre", s.controller);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(13);
   x(3) = 1.0;  // level attitude at the origin, target (-2, 3, 1.5) m
@@ -135,8 +135,8 @@ TEST(SddreFailurePolicy, HoldsTheLastGoodGainAndCountsEachFailure) {
 
 TEST(SddreFailurePolicy, ARunContinuesThroughFailuresWithinTheLimit) {
   Scenario s = regulation(0.05);
-  s.controller.translation_solver = faulty_solver(10, 3);
-  s.controller.max_consecutive_solver_failures = 3;
+  s.controller.sddre.translation_solver = faulty_solver(10, 3);
+  s.controller.sddre.max_consecutive_solver_failures = 3;
   const FlightOutcome f = fly(s, "sddre");
   EXPECT_EQ(f.status, RunStatus::Completed) << f.message;
   EXPECT_EQ(f.solver_failures, 3);
@@ -147,8 +147,8 @@ TEST(SddreFailurePolicy, ARunContinuesThroughFailuresWithinTheLimit) {
 TEST(SddreFailurePolicy, ConsecutiveFailuresBeyondTheLimitEndTheRunWithItsStatus) {
   Scenario s = regulation(0.05);
   s.log_rate_hz = 1000.0;  // a row per control step: the kept series is checkable step by step
-  s.controller.orientation_solver = faulty_solver(10, 10);
-  s.controller.max_consecutive_solver_failures = 3;
+  s.controller.sddre.orientation_solver = faulty_solver(10, 10);
+  s.controller.sddre.max_consecutive_solver_failures = 3;
   const FlightOutcome f = fly(s, "sddre");
   // Steps 10, 11, 12, 13 fail; after the 4th (> 3) the run ends at t = 13 ms.
   EXPECT_EQ(f.status, RunStatus::SolverFailureLimit);
@@ -162,7 +162,7 @@ TEST(SddreFailurePolicy, ConsecutiveFailuresBeyondTheLimitEndTheRunWithItsStatus
   ASSERT_EQ(f.series.row_count(), 13u);  // steps 0 .. 12 kept, nothing after the stop
   EXPECT_NEAR(f.series.value(12, 0), 0.012, 1e-12);
 
-  s.controller.max_consecutive_solver_failures = std::numeric_limits<long>::max();  // the default: never ends
+  s.controller.sddre.max_consecutive_solver_failures = std::numeric_limits<long>::max();  // the default: never ends
   const FlightOutcome unlimited = fly(s, "sddre");
   EXPECT_EQ(unlimited.status, RunStatus::Completed) << unlimited.message;
   EXPECT_EQ(unlimited.solver_failures, 10);

@@ -46,10 +46,10 @@ TEST(Scenario, RegulationHasThePapersValues) {
   EXPECT_DOUBLE_EQ(s.controller.plant.inertia_kg_m2.z(), 8.801e-3);
   EXPECT_EQ(s.target.position_m, Eigen::Vector3d(-2, 3, 1.5));
   EXPECT_DOUBLE_EQ(s.final_time_s, 10.0);
-  EXPECT_DOUBLE_EQ(s.controller.final_time_s, 10.0);
-  EXPECT_DOUBLE_EQ(s.controller.translation.terminal_weight(3, 3), 100 * 0.2);  // F_t = 100 Q_t
-  EXPECT_DOUBLE_EQ(s.controller.orientation.terminal_weight(0, 0), 10 * 2.0);   // F_o = 10 Q_o
-  EXPECT_DOUBLE_EQ(s.controller.orientation.state_weight(4, 4), 0.0);
+  EXPECT_DOUBLE_EQ(s.controller.sddre.final_time_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.controller.sddre.translation.terminal_weight(3, 3), 100 * 0.2);  // F_t = 100 Q_t
+  EXPECT_DOUBLE_EQ(s.controller.sddre.orientation.terminal_weight(0, 0), 10 * 2.0);   // F_o = 10 Q_o
+  EXPECT_DOUBLE_EQ(s.controller.sddre.orientation.state_weight(4, 4), 0.0);
   EXPECT_DOUBLE_EQ(s.controller.smc.boundary_layer, 0.2);
   EXPECT_FALSE(s.controller.pitch_override.enabled);
   EXPECT_EQ(s.controllers.size(), 4u);
@@ -63,8 +63,8 @@ TEST(Scenario, CobraHasTheOverrideWindowAndSection72Weights) {
   EXPECT_DOUBLE_EQ(s.controller.pitch_override.end_s, 1.35);
   EXPECT_TRUE(s.controller.pitch_override.active(1.2));
   EXPECT_FALSE(s.controller.pitch_override.active(1.36));
-  EXPECT_DOUBLE_EQ(s.controller.translation.terminal_weight(0, 0), 10.0);  // F_t = 10 Q_t
-  EXPECT_DOUBLE_EQ(s.controller.translation.state_weight(3, 3), 0.5);
+  EXPECT_DOUBLE_EQ(s.controller.sddre.translation.terminal_weight(0, 0), 10.0);  // F_t = 10 Q_t
+  EXPECT_DOUBLE_EQ(s.controller.sddre.translation.state_weight(3, 3), 0.5);
 }
 
 TEST(Scenario, MissingKeyNamesThePath) {

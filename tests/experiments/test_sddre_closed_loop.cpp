@@ -27,10 +27,10 @@ const std::set<std::string> kRefusesNearTf = {"backward-rk4"};
 qe::Scenario small_regulation() {
   qe::Scenario s = qe::load_scenario(qe::builtin_scenario_directory() / "regulation.json");
   s.target.position_m = {-0.2, 0.3, 0.15};
-  s.final_time_s = s.controller.final_time_s = 5.0;
+  s.final_time_s = s.controller.sddre.final_time_s = 5.0;
   s.control_rate_hz = 50.0;
   s.log_rate_hz = 50.0;
-  s.controller.solver_options.max_step_s = 1e-3;
+  s.controller.sddre.solver_options.max_step_s = 1e-3;
   return s;
 }
 
@@ -48,13 +48,13 @@ double max_position_difference(const qe::TimeSeries& a, const qe::TimeSeries& b)
 
 TEST(SddreClosedLoop, EverySolverConvergesAndValidSolversAgree) {
   qe::Scenario s = small_regulation();
-  s.controller.translation_solver = s.controller.orientation_solver = "lyapunov-negative";
+  s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = "lyapunov-negative";
   const qe::FlightOutcome reference = qe::fly(s, "sddre");
   ASSERT_EQ(reference.status, qe::RunStatus::Completed) << reference.message;
   ASSERT_EQ(reference.solver_failures, 0);
   for (const auto& solver : qsddre::riccati::riccati_solver_registry().names()) {
     if (solver == "steady-state") continue;  // not a finite-horizon solver: it is the "sdre" controller
-    s.controller.translation_solver = s.controller.orientation_solver = solver;
+    s.controller.sddre.translation_solver = s.controller.sddre.orientation_solver = solver;
     const qe::FlightOutcome f = qe::fly(s, "sddre");
     ASSERT_EQ(f.status, qe::RunStatus::Completed) << solver << ": " << f.message;
     // Converged: the finite-horizon law brings a 0.39 m move to within a few mm at tf

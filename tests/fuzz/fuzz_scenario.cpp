@@ -18,7 +18,7 @@ int fuzz_scenario(const std::uint8_t* data, std::size_t size) {
   }
   // What load_scenario promises about an accepted scenario.
   fuzz_require(std::isfinite(s.final_time_s) && s.final_time_s > 0.0, "tf_s finite and > 0");
-  fuzz_require(s.controller.final_time_s == s.final_time_s, "controller final time is tf_s");
+  fuzz_require(s.controller.sddre.final_time_s == s.final_time_s, "controller final time is tf_s");
   fuzz_require(std::isfinite(s.control_rate_hz) && s.log_rate_hz > 0.0 && s.log_rate_hz <= s.control_rate_hz,
                "0 < log_rate_hz <= control_rate_hz, finite");
   fuzz_require(std::isfinite(s.integrator_max_step_s) && s.integrator_max_step_s > 0.0, "integrator step finite, > 0");
@@ -29,8 +29,8 @@ int fuzz_scenario(const std::uint8_t* data, std::size_t size) {
                    s.initial.velocity_m_per_s.allFinite() && s.initial.body_rate_rad_per_s.allFinite() &&
                    s.target.position_m.allFinite() && std::isfinite(s.target.yaw_rad),
                "initial state and target finite");
-  fuzz_require(s.controller.translation.input_weight.diagonal().minCoeff() > 0.0 &&
-                   s.controller.orientation.input_weight.diagonal().minCoeff() > 0.0,
+  fuzz_require(s.controller.sddre.translation.input_weight.diagonal().minCoeff() > 0.0 &&
+                   s.controller.sddre.orientation.input_weight.diagonal().minCoeff() > 0.0,
                "R diagonals positive");
   return 0;
 }

@@ -1,4 +1,4 @@
-// The readings of the paper's SDDRE and SMC laws (controller_options.hpp):
+// The readings of the paper's SDDRE and SMC laws (sddre_options.hpp, smc_gains.hpp):
 // each against the default, through a relation derived by hand from the law
 // (never the code's own output alone). At level attitude with zero rates the
 // cascade's thrust is T_B = m (u_t,z + g), so u_t,z = T_B / m - g.
@@ -50,8 +50,8 @@ const Eigen::Vector3d kBelow{0.0, 0.0, -0.3};  // 0.3 m below the target: only a
 TEST(SddreReadings, LiteralInputIsMTimesTheForceReadingsAcceleration) {
   qc::ControllerOptions force = qsddre::testing::regulation_scenario().controller,
                         literal = qsddre::testing::regulation_scenario().controller;
-  force.sdc.translation_input = qq::TranslationInput::Force;
-  literal.sdc.translation_input = qq::TranslationInput::PrintedMassScaled;
+  force.sddre.sdc.translation_input = qq::TranslationInput::Force;
+  literal.sddre.sdc.translation_input = qq::TranslationInput::PrintedMassScaled;
   const double u_force = vertical_input(force, command("sddre", force, kBelow, Eigen::Vector3d::Zero()));
   const double u_literal = vertical_input(literal, command("sddre", literal, kBelow, Eigen::Vector3d::Zero()));
   ASSERT_GT(u_force, 0.0);  // below the target: push up

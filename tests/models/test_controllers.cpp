@@ -149,6 +149,6 @@ TEST(SddreController, QAndMinusQGiveTheSameCommand) {
 
 TEST(SddreController, UnknownSolverNameThrowsListingTheChoices) {
   qc::ControllerOptions o = qsddre::testing::regulation_scenario().controller;
-  o.translation_solver = "no-such-solver";
+  o.sddre.translation_solver = "no-such-solver";
   EXPECT_THROW((void)qc::controller_registry().create("sddre", o), qsddre::UnknownNameError);
 }

@@ -89,7 +89,7 @@ class HeunIntegrator final : public qo::Integrator {
 // reference, torques hold roll = pitch = 0 and yaw = the reference yaw.
 class AltitudePdController final : public qc::Controller {
  public:
-  explicit AltitudePdController(const qc::ControllerOptions& options) : options_(options) {}
+  explicit AltitudePdController(const qsddre::quadrotor::QuadrotorParameters& plant) : plant_(plant) {}
   std::string_view name() const override { return "plugin-altitude-pd"; }
   qc::PlantKind plant_kind() const override { return qc::PlantKind::Euler; }
 
@@ -97,7 +97,7 @@ class AltitudePdController final : public qc::Controller {
   qc::ControlCommand do_compute(double, const Eigen::Ref<const Eigen::VectorXd>& x, const qc::Reference& reference,
                                 Eigen::Ref<Eigen::VectorXd>) override {
     namespace es = qsddre::quadrotor::euler_state;
-    const auto& plant = options_.plant;
+    const auto& plant = plant_;
     const Eigen::Vector3d angles = x.segment<3>(es::kEuler);
     const double tilt = std::cos(angles(0)) * std::cos(angles(1));
     const double z_error = reference.position_m(2) - x(es::kPosition + 2);
@@ -111,7 +111,7 @@ class AltitudePdController final : public qc::Controller {
   }
 
  private:
-  qc::ControllerOptions options_;
+  qsddre::quadrotor::QuadrotorParameters plant_;
 };
 
 }  // namespace
@@ -124,5 +124,5 @@ QSDDRE_PLUGIN("qsddre-test-plugin") {
                                 [](const qo::IntegratorOptions& o) { return std::make_unique<HeunIntegrator>(o); });
   qc::controller_registry().add(
       "plugin-altitude-pd", "plugin: altitude + level attitude PD on the Euler model",
-      [](const qc::ControllerOptions& o) { return std::make_unique<AltitudePdController>(o); });
+      [](const qc::ControllerOptions& o) { return std::make_unique<AltitudePdController>(o.plant); });
 }

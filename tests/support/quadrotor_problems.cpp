@@ -37,12 +37,12 @@ const experiments::Scenario& regulation_scenario() {
 riccati::SubsystemProblem translation_problem() {
   const control::ControllerOptions& c = regulation_scenario().controller;
   const auto x = state_at(Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d::Zero());
-  return problem(quadrotor::translation_sdc(c.plant, x, c.sdc), c.translation);
+  return problem(quadrotor::translation_sdc(c.plant, x, c.sddre.sdc), c.sddre.translation);
 }
 
 riccati::SubsystemProblem orientation_problem(const Eigen::Vector4d& q, const Eigen::Vector3d& rate_rad_s) {
   const control::ControllerOptions& c = regulation_scenario().controller;
-  return problem(quadrotor::orientation_sdc(c.plant, state_at(q, rate_rad_s), c.sdc), c.orientation);
+  return problem(quadrotor::orientation_sdc(c.plant, state_at(q, rate_rad_s), c.sddre.sdc), c.sddre.orientation);
 }
 
 }  // namespace qsddre::testing
