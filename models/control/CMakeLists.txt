@@ -4,6 +4,8 @@ target_sources(qsddre_models PRIVATE
   cascade.cpp
   controller.cpp
   controller_registry.cpp
-  euler_baselines.cpp
+  euler_pd_controller.cpp
+  euler_smc_controller.cpp
+  euler_view.cpp
   hover_controller.cpp
   sddre_controller.cpp)

@@ -2,7 +2,8 @@
 // registration line in add_builtins() below.
 #include "models/control/controller_registry.hpp"
 
-#include "models/control/euler_baselines.hpp"
+#include "models/control/euler_pd_controller.hpp"
+#include "models/control/euler_smc_controller.hpp"
 #include "models/control/sddre_controller.hpp"
 
 namespace qsddre::control {

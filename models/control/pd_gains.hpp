@@ -1,5 +1,5 @@
 #pragma once
-// Options of the PD baseline (euler_baselines.hpp): the per-axis gains of
+// Options of the PD baseline (euler_pd_controller.hpp): the per-axis gains of
 // Section 7.1. Defaults are the paper's.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Options of the SMC baseline (euler_baselines.hpp): the gains of
+// Options of the SMC baseline (euler_smc_controller.hpp): the gains of
 // Section 7.1 and the readings of the printed law (measured by
 // `ambiguities`). Defaults are the paper's values and the reading whose units
 // balance.
@@ -8,7 +8,7 @@
 
 namespace qsddre::control {
 
-/// Readings of the printed SMC law of Section 7.1 (euler_baselines.hpp).
+/// Readings of the printed SMC law of Section 7.1 (euler_smc_controller.hpp).
 enum class SmcTranslationOutput {
   DividedByMass,  ///< u_t = B_t^-1 (...) is a force (N); the cascade takes u_t / m (default, units balance)
   AsPrinted,      ///< u_t (N) fed to Eq. (26) and the thrust formula as the acceleration, as printed

@@ -1,42 +1,14 @@
-#include "models/control/euler_baselines.hpp"
+#include "models/control/euler_smc_controller.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
-#include <numbers>
 
-#include "models/control/cascade.hpp"
+#include "models/control/euler_view.hpp"
 #include "models/quadrotor/euler_plant.hpp"
-#include "models/quadrotor/quaternion.hpp"
-#include "models/quadrotor/state_layout.hpp"
 
 namespace qsddre::control {
 namespace {
-
-namespace es = quadrotor::euler_state;
-
-struct EulerView {
-  Eigen::Vector3d position, eta, velocity, body_rate, eta_rate;
-  Eigen::Matrix3d rotation;
-};
-
-EulerView view(const Eigen::Ref<const Eigen::VectorXd>& state) {
-  EulerView v;
-  v.position = state.segment<3>(es::kPosition);
-  v.eta = state.segment<3>(es::kEuler);
-  v.velocity = state.segment<3>(es::kVelocity);
-  v.body_rate = state.segment<3>(es::kBodyRate);
-  v.eta_rate = quadrotor::inverse_euler_kinematic_matrix(v.eta) * v.body_rate;
-  v.rotation = quadrotor::rotation_matrix_from_euler(v.eta);
-  return v;
-}
-
-double wrapped(double angle_rad) {
-  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
-}
-
-Eigen::Vector3d attitude_error(const Eigen::Vector3d& eta, const CascadeSetpoint& s) {
-  return {eta.x() - s.roll_des_rad, eta.y() - s.pitch_des_rad, wrapped(eta.z() - s.yaw_des_rad)};
-}
 
 Eigen::Vector3d tanh_of(const Eigen::Vector3d& s, double sigma) {
   return (s / sigma).array().tanh().matrix();
@@ -54,38 +26,15 @@ Eigen::Matrix3d kinematic_matrix_rate(const Eigen::Vector3d& eta, const Eigen::V
   return w_dot;
 }
 
-void write_setpoint(const CascadeSetpoint& s, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  diagnostics.head<3>() << s.roll_des_rad, s.pitch_des_rad, s.pitch_override_active;
-}
-
 }  // namespace
 
-std::vector<std::string> EulerPdController::diagnostic_names() const {
-  return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
-}
-
-ControlCommand EulerPdController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
-                                             const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  const EulerView v = view(state);
-  const PdGains& g = gains_;
-  const Eigen::Vector3d u_t = -g.kp_translation.cwiseProduct(v.position - reference.position_m) -
-                              g.kd_translation.cwiseProduct(v.velocity - reference.velocity_m_per_s);
-  const CascadeSetpoint s = cascade_setpoint(plant_, pitch_override_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
-  ControlCommand command;
-  command.thrust_n = s.thrust_n;
-  command.torque_nm =
-      -g.kp_orientation.cwiseProduct(attitude_error(v.eta, s)) - g.kd_orientation.cwiseProduct(v.eta_rate);
-  write_setpoint(s, diagnostics);
-  return command;
-}
-
 std::vector<std::string> EulerSmcController::diagnostic_names() const {
-  return {"roll_des_rad", "pitch_des_rad", "pitch_override_active"};
+  return euler_setpoint_diagnostic_names();
 }
 
 ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
                                               const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  const EulerView v = view(state);
+  const EulerView v = euler_view(state);
   const SmcGains& g = gains_;
   const quadrotor::QuadrotorParameters& plant = plant_;
   const double sign = g.tanh_sign == SmcTanhSign::Minus ? -1.0 : 1.0;
@@ -119,7 +68,7 @@ ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const
   ControlCommand command;
   command.thrust_n = s.thrust_n;
   command.torque_nm = torque_nm;
-  write_setpoint(s, diagnostics);
+  write_euler_setpoint_diagnostics(s, diagnostics);
   return command;
 }
 
