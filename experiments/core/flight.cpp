@@ -7,6 +7,7 @@
 
 #include "experiments/core/table.hpp"
 #include "models/control/controller_registry.hpp"
+#include "models/control/controller_stats.hpp"
 #include "models/quadrotor/euler_plant.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/quaternion_plant.hpp"

@@ -23,6 +23,7 @@
 
 #include "experiments/monte_carlo/random.hpp"
 #include "models/control/controller.hpp"
+#include "models/control/controller_stats.hpp"
 #include "models/quadrotor/plant.hpp"
 
 namespace qsddre::experiments {

@@ -4,6 +4,7 @@ target_sources(qsddre_models PRIVATE
   cascade.cpp
   controller.cpp
   controller_registry.cpp
+  controller_stats.cpp
   euler_pd_controller.cpp
   euler_smc_controller.cpp
   euler_view.cpp

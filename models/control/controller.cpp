@@ -1,41 +1,15 @@
-// The controller plug point's entry point and stats (controller.hpp).
+// The controller plug point's entry point (controller.hpp).
 #include "models/control/controller.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
+#include "models/control/controller_stats.hpp"
 #include "models/quadrotor/state_layout.hpp"
 
 namespace qsddre::control {
 
-const riccati::RiccatiSolveStats* ControllerStats::find(std::string_view subsystem) const {
-  for (const auto& [name, record] : solves)
-    if (name == subsystem) return &record;
-  return nullptr;
-}
-
-long ControllerStats::solver_failures() const {
-  long total = 0;
-  for (const auto& entry : solves) total += entry.second.failures();
-  return total;
-}
-
-long ControllerStats::solver_warm_starts() const {
-  long total = 0;
-  for (const auto& entry : solves) total += entry.second.warm_starts;
-  return total;
-}
-
-long ControllerStats::solver_fallbacks() const {
-  long total = 0;
-  for (const auto& entry : solves) total += entry.second.fallbacks;
-  return total;
-}
-
-long ControllerStats::longest_solver_failure_streak() const {
-  long longest = 0;
-  for (const auto& entry : solves) longest = std::max(longest, entry.second.longest_failure_streak);
-  return longest;
+ControllerStats Controller::stats() const {
+  return {};
 }
 
 ControlCommand Controller::compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,

@@ -12,18 +12,16 @@
 // the entries of plant_kind()'s layout, diagnostics one per
 // diagnostic_names() entry) and calls the protected virtual do_compute();
 // what the controller's solvers did over a run is read through the generic
-// stats() (per-subsystem Riccati solve records), not through the concrete
-// class.
+// stats() (per-subsystem Riccati solve records, controller_stats.hpp), not
+// through the concrete class.
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "models/quadrotor/plant_input.hpp"
-#include "solvers/riccati/finite_horizon/riccati_solve_stats.hpp"
 
 namespace qsddre::control {
 
@@ -38,23 +36,7 @@ struct Reference {
   double yaw_rad = 0.0;  ///< psi_des of Eqs. (26)-(27)
 };
 
-/// What a controller's Riccati solvers did over a run (since reset()): one
-/// record per subsystem that solves ({"translation", ...}, {"orientation",
-/// ...} for the SDDRE cascade), and the message of the last failed solve.
-/// Empty for a controller that solves nothing.
-struct ControllerStats {
-  std::vector<std::pair<std::string, riccati::RiccatiSolveStats>> solves;
-  std::string last_solver_failure;
-
-  /// The record of `subsystem`, or nullptr when it has none.
-  [[nodiscard]] const riccati::RiccatiSolveStats* find(std::string_view subsystem) const;
-  /// Totals over the subsystems.
-  [[nodiscard]] long solver_failures() const;
-  [[nodiscard]] long solver_warm_starts() const;
-  [[nodiscard]] long solver_fallbacks() const;
-  /// The longest run of consecutive failed solves of any one subsystem.
-  [[nodiscard]] long longest_solver_failure_streak() const;
-};
+struct ControllerStats;  // controller_stats.hpp
 
 class Controller {
  public:
@@ -75,8 +57,9 @@ class Controller {
   /// (SDDRE: max_consecutive_solver_failures); the closed-loop runner then
   /// ends the run with status solver-failure-limit and this message.
   [[nodiscard]] virtual std::string_view solver_failure_limit_message() const { return {}; }
-  /// What the controller's solvers did since reset() (default: nothing).
-  [[nodiscard]] virtual ControllerStats stats() const { return {}; }
+  /// What the controller's solvers did since reset() (default: nothing;
+  /// include controller_stats.hpp to call it).
+  [[nodiscard]] virtual ControllerStats stats() const;
 
  protected:
   /// compute() with sizes checked: state.size() is the layout's,

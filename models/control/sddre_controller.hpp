@@ -34,6 +34,7 @@
 
 #include "models/control/cascade.hpp"
 #include "models/control/controller.hpp"
+#include "models/control/controller_stats.hpp"
 #include "models/control/sddre_options.hpp"
 #include "models/quadrotor/parameters.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"

@@ -9,6 +9,7 @@
 
 #include "experiments/core/flight.hpp"
 #include "models/control/controller_registry.hpp"
+#include "models/control/controller_stats.hpp"
 #include "models/control/sddre_controller.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/fault_injection_solver.hpp"

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "models/control/controller_registry.hpp"
+#include "models/control/controller_stats.hpp"
 #include "models/quadrotor/quaternion.hpp"
 #include "models/quadrotor/state_layout.hpp"
 #include "tests/support/quadrotor_problems.hpp"
