@@ -49,8 +49,9 @@ struct InitialState {
 struct Scenario {
   std::string name;
   std::string description;
-  /// Plant parameters, weights, gains, solver names, pitch override; its
-  /// final_time_s equals final_time_s below.
+  /// The controllers' options: the plant model, the pitch override, PD and
+  /// SMC gains, SDDRE options (weights, solvers; its final_time_s equals
+  /// final_time_s below).
   control::ControllerOptions controller;
   InitialState initial;
   control::Reference target;

@@ -22,7 +22,7 @@
 // success), is counted, and is logged in the diagnostics; the message of the
 // last failure is kept. The command is never NaN from a failed solve.
 // Consecutive failures are counted per subsystem (a success resets the
-// streak); a streak longer than options.max_consecutive_solver_failures sets
+// streak); a streak longer than SddreOptions::max_consecutive_solver_failures sets
 // solver_failure_limit_message() and the runner ends the run with status
 // solver-failure-limit.
 // Solver objects are created once, in the constructor; compute() does not
