@@ -5,8 +5,8 @@ target_sources(qsddre_models PRIVATE
   controller.cpp
   controller_registry.cpp
   controller_stats.cpp
+  euler_baseline.cpp
   euler_pd_controller.cpp
   euler_smc_controller.cpp
-  euler_view.cpp
   hover_controller.cpp
   sddre_controller.cpp)

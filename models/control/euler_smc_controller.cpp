@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "models/control/euler_view.hpp"
 #include "models/quadrotor/euler_plant.hpp"
 
 namespace qsddre::control {
@@ -28,15 +27,11 @@ Eigen::Matrix3d kinematic_matrix_rate(const Eigen::Vector3d& eta, const Eigen::V
 
 }  // namespace
 
-std::vector<std::string> EulerSmcController::diagnostic_names() const {
-  return euler_setpoint_diagnostic_names();
-}
-
 ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state,
                                               const Reference& reference, Eigen::Ref<Eigen::VectorXd> diagnostics) {
-  const EulerView v = euler_view(state);
+  const EulerView v = view(state);
   const SmcGains& g = gains_;
-  const quadrotor::QuadrotorParameters& plant = plant_;
+  const quadrotor::QuadrotorParameters& plant = plant_model();
   const double sign = g.tanh_sign == SmcTanhSign::Minus ? -1.0 : 1.0;
   // s = e' + Lambda e (or, read literally, e + Lambda e).
   const auto surface = [&](const Eigen::Vector3d& e, const Eigen::Vector3d& e_rate, const Eigen::Vector3d& lambda) {
@@ -49,7 +44,7 @@ ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const
                                   sign * plant.mass_kg * g.k_translation.cwiseProduct(tanh_of(s_t, g.boundary_layer));
   const Eigen::Vector3d u_t =
       g.translation_output == SmcTranslationOutput::DividedByMass ? Eigen::Vector3d(force_n / plant.mass_kg) : force_n;
-  const CascadeSetpoint s = cascade_setpoint(plant, pitch_override_, t_s, u_t, v.rotation.col(2), reference.yaw_rad);
+  const CascadeSetpoint s = setpoint(t_s, u_t, v, reference.yaw_rad, diagnostics);
   // Orientation: s_o = eta' + Lambda_o e_o; alpha = eta''_cmd = -/+ K_o tanh(s_o / sigma);
   // tau_B = nu2 x J nu2 + J (W' eta' + W alpha)  (= W^-T (C eta' + J_c alpha)).
   // With SmcOrientationUnits::Torque the K_o term is a generalised torque outside J_c:
@@ -68,7 +63,6 @@ ControlCommand EulerSmcController::do_compute(double t_s, const Eigen::Ref<const
   ControlCommand command;
   command.thrust_n = s.thrust_n;
   command.torque_nm = torque_nm;
-  write_euler_setpoint_diagnostics(s, diagnostics);
   return command;
 }
 

@@ -2,7 +2,7 @@
 // The paper's sliding-mode baseline of Section 7.1 on the 12-state
 // Euler-angle plant, through the same cascade as the SDDRE (thrust formula,
 // Eqs. 26-27, the Cobra override): registered as "smc". Notation:
-// euler_view.hpp.
+// euler_baseline.hpp.
 //
 //   s_i = e_i' + Lambda_i e_i,  u_i = B_i^-1 (xi_i''_des - f_i - K_i tanh(s_i / sigma)),
 //   xi''_des = 0 (Section 7.1).
@@ -20,34 +20,26 @@
 // surface as extracted, s = e + Lambda e (SmcSurface::ErrorOnly); the sign of
 // the tanh term (SmcTanhSign::Plus); K_o tanh(s_o / sigma) as a generalised
 // torque outside B_o^-1 (SmcOrientationUnits::Torque).
-// Near pitch = +-90 deg W^-1 does not exist: the Euler plant stops the run
-// (euler-singularity) before the controller is asked there.
 
-#include "models/control/cascade.hpp"
-#include "models/control/controller.hpp"
+#include "models/control/euler_baseline.hpp"
 #include "models/control/smc_gains.hpp"
-#include "models/quadrotor/parameters.hpp"
 
 namespace qsddre::control {
 
-class EulerSmcController final : public Controller {
+class EulerSmcController final : public EulerBaseline {
  public:
   /// plant: the controller's model (m, g, drag D and inertia J of the law).
   EulerSmcController(const quadrotor::QuadrotorParameters& plant, const SmcGains& gains,
                      const PitchOverride& pitch_override = {})
-      : plant_(plant), gains_(gains), pitch_override_(pitch_override) {}
+      : EulerBaseline(plant, pitch_override), gains_(gains) {}
   [[nodiscard]] std::string_view name() const override { return "smc"; }
-  [[nodiscard]] PlantKind plant_kind() const override { return PlantKind::Euler; }
-  [[nodiscard]] std::vector<std::string> diagnostic_names() const override;
 
  protected:
   ControlCommand do_compute(double t_s, const Eigen::Ref<const Eigen::VectorXd>& state, const Reference& reference,
                             Eigen::Ref<Eigen::VectorXd> diagnostics) override;
 
  private:
-  quadrotor::QuadrotorParameters plant_;
   SmcGains gains_;
-  PitchOverride pitch_override_;
 };
 
 }  // namespace qsddre::control
