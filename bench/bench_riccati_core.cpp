@@ -95,8 +95,10 @@ void warm_along(benchmark::State& state, Solver& solver, const std::vector<Probl
   record(state, solver, last, iterations);
 }
 
-void solver_warm_trajectory(benchmark::State& state, std::string name, double tau) {
-  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
+void solver_warm_trajectory(benchmark::State& state, std::string name, double tau, rc::Verification verification) {
+  rc::RiccatiSolverOptions options;
+  options.verification = verification;
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, options);
   // Precomputed 1 kHz samples (set-up outside the timed region).
   std::vector<rc::SubsystemProblem> samples;
   for (int k = 0; k < 4000; ++k) samples.push_back(qt::orientation_along_trajectory(1e-3 * k));
@@ -321,8 +323,12 @@ const bool registered = [] {
       benchmark::RegisterBenchmark((name + "/orientation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
                                    qt::orientation_hover(), tau);
       benchmark::RegisterBenchmark((name + "/orientation/warm/tau:" + tau_label(tau)).c_str(), solver_warm_trajectory,
-                                   name, tau);
+                                   name, tau, rc::Verification::Auto);
     }
+    // The same row without the perturbation check's indicators (as before
+    // they existed): the in-loop cost of Verification::Auto is the ratio.
+    benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/verification:off").c_str(), solver_warm_trajectory,
+                                 name, 1.0, rc::Verification::Off);
     benchmark::RegisterBenchmark((name + "/translation/same-problem").c_str(), solver_same_problem, name,
                                  qt::translation_problem());
     benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,

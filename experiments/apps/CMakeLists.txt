@@ -11,6 +11,7 @@ function(qsddre_add_experiment name source)
 endfunction()
 
 qsddre_add_experiment(riccati_accuracy riccati_accuracy.cpp)
+target_link_libraries(riccati_accuracy PRIVATE qsddre_multiprecision)  # --stress: the oracle's references
 qsddre_add_experiment(regulation regulation.cpp)
 qsddre_add_experiment(riccati_solve riccati_solve.cpp)
 qsddre_add_experiment(integrator_study integrator_study.cpp)

@@ -6,4 +6,6 @@ target_sources(qsddre_experiments PRIVATE
   open_loop_manoeuvre.cpp
   problem_set.cpp
   quadrotor_problems.cpp
-  riccati_accuracy.cpp)
+  riccati_accuracy.cpp
+  stress_family.cpp
+  stress_study.cpp)

@@ -24,3 +24,10 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME bench_summary_fit COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_summary.py)
 endif()
+
+# The stress family against the multiprecision oracle; a smaller subset under
+# the sanitizers (QSDDRE_SANITIZED_BUILD; see the file's header).
+qsddre_add_test(test_stress_family SOURCES test_stress_family.cpp LIBS qsddre::experiments qsddre_multiprecision)
+if(QSDDRE_SANITIZE)
+  target_compile_definitions(test_stress_family PRIVATE QSDDRE_SANITIZED_BUILD)
+endif()

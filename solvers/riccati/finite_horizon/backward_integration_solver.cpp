@@ -133,8 +133,12 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
     if (r > 1.0) scale = 1.0 / (std::pow(r, order_) - 1.0);
   }
   const double k_norm = result.K.norm();
-  const double estimate =
-      difference == 0.0 ? 0.0 : scale * difference / std::max(k_norm, std::numeric_limits<double>::min());
+  // Rounding accumulated over the steps (a random walk of n u per step) is
+  // not reduced by Richardson's factor: it floors the estimate.
+  const double rounding = static_cast<double>(result.K.rows()) * std::numeric_limits<double>::epsilon() *
+                          std::sqrt(static_cast<double>(std::max<long>(answer.stats.steps, 1)));
+  const double estimate = std::max(
+      rounding, difference == 0.0 ? 0.0 : scale * difference / std::max(k_norm, std::numeric_limits<double>::min()));
   result.diagnostics.error_estimate = estimate;
   if (!(estimate <= options_.max_error_estimate)) {
     result.status = RiccatiStatus::InaccurateResult;
@@ -146,6 +150,15 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
       os << " at rtol = " << integrator_options_.relative_tolerance << "; tighten the tolerances)";
     result.message = os.str();
   }
+}
+
+template <int N, int M>
+typename BackwardIntegrationSolver<N, M>::Base::VerificationRequest
+BackwardIntegrationSolver<N, M>::verification_wanted(const Problem& /*problem*/, const Result& /*result*/) const {
+  const bool wanted =
+      options_.verification == Verification::Always ||
+      (options_.verification == Verification::Auto && coupling_.r_condition_lower_bound() > kIllConditionedR);
+  return {wanted, options_.max_error_estimate};
 }
 
 template class BackwardIntegrationSolver<Eigen::Dynamic, Eigen::Dynamic>;

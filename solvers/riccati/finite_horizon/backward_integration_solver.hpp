@@ -67,6 +67,13 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+  /// The perturbation check (Verification::Auto) when R is ill-conditioned
+  /// (cond(R) > kIllConditionedR): the rounding of S = B R^-1 B^T is then
+  /// the same in the answer and the comparison run, which cannot see it
+  /// (cond(R) 1e6..1e10: errors 10-20 x the comparison's difference).
+  typename Base::VerificationRequest verification_wanted(const Problem& problem, const Result& result) const override;
+  /// 1e4: u cond(R) stays below 1e-12, far under max_error_estimate.
+  static constexpr double kIllConditionedR = 1e4;
 
  private:
   void resize(Eigen::Index n);

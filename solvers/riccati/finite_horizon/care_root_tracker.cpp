@@ -38,6 +38,7 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
     root_gap_inverse_ = -sign_.inverse_root_gap();
   else
     root_gap_inverse_ = sign_.inverse_root_gap();
+  other_root_ = stabilizing ? sign_.anti_stabilizing() : sign_.stabilizing();
   have_root_gap_inverse_ = true;
   CareReport report;
   report.iterations = sign.iterations;

@@ -43,6 +43,9 @@ class CareRootTracker {
   /// when the last successful solve found it (sign method: read off the sign
   /// function, sign_function_care.hpp); otherwise nullptr.
   [[nodiscard]] const MatN* root_gap_inverse() const { return have_root_gap_inverse_ ? &root_gap_inverse_ : nullptr; }
+  /// The opposite root of the last successful solve() when the sign method
+  /// gave both (the stabilising one for an anti-stabilising tracker); otherwise nullptr.
+  [[nodiscard]] const MatN* other_root() const { return have_root_gap_inverse_ ? &other_root_ : nullptr; }
   void reset() { have_root_ = false; }
 
  private:
@@ -56,7 +59,7 @@ class CareRootTracker {
   SignFunctionCare<N> sign_;
   bool have_root_ = false;
   bool have_root_gap_inverse_ = false;
-  MatN root_, root_gap_inverse_, candidate_;
+  MatN root_, root_gap_inverse_, other_root_, candidate_;
   Eigen::Matrix<double, N, N> last_A_, last_Q_;
   Eigen::Matrix<double, N, M> last_B_;
   Eigen::Matrix<double, M, M> last_R_;

@@ -15,7 +15,24 @@ namespace qsddre::riccati {
 
 namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+constexpr int kHardSignIterations = 12;
+constexpr double kHardDeparture = 0.1;
+constexpr double kHardRootSpread = 1e6;
+constexpr double kHardTerminalRcond = 1e-6;
+constexpr double kHardLyapunovRatio = 100.0;
 }  // namespace
+
+bool ClosedFormHardness::hard() const {
+  // Any one flags the problem. The thresholds leave the quadrotor's
+  // closed-loop problems unflagged (4-6 sign steps; bench_riccati_core's
+  // orientation warm row with and without the indicators) and flag the
+  // stress family's hard classes (papers/solver-study, "Stress family"):
+  // A = [[-1, 5], [0, -20]] has departure 0.33, lightly damped oscillators
+  // Lyapunov ratios of 1e2..1e4.
+  return !sign_function || care_iterations > kHardSignIterations || departure > kHardDeparture ||
+         root_spread > kHardRootSpread || terminal_rcond < kHardTerminalRcond ||
+         !(lyapunov_ratio <= kHardLyapunovRatio) || root_cancellation > kCancellationRatio;
+}
 
 template <int N, int M>
 ClosedFormRiccatiSolver<N, M>::ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options)
@@ -81,19 +98,39 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     return false;
   }
   K_ss_ = tracker_.root();
+  stabilising_form_ = root_ == RootSign::AntiStabilizing && needs_stabilising_form(p, S);
+  if (stabilising_form_) return prepare_stabilising_form(p, S, result);
   // -Acl = S K_ss - A (exponent_ becomes -T if Eq. 21 is evaluated in Schur coordinates)
   exponent_ = -p.A;
   multiply_add(exponent_, S, K_ss_);
+  const double root_cancellation = hardness_.root_cancellation;
+  hardness_ = ClosedFormHardness{};
+  hardness_.root_cancellation = root_cancellation;
+  if (options_.verification == Verification::Auto) {  // only Auto uses them
+    hardness_.sign_function = options_.care_method == CareMethod::SignFunction && !care.fell_back;
+    hardness_.care_iterations = care.iterations;
+    multiply(work_, exponent_.transpose(), exponent_);
+    multiply(work2_, exponent_, exponent_.transpose());
+    const double acl_norm2 = exponent_.squaredNorm();
+    hardness_.departure = acl_norm2 > 0.0 ? (work_ - work2_).norm() / acl_norm2 : 0.0;
+    const auto root_diagonal = K_ss_.diagonal().cwiseAbs();
+    hardness_.root_spread =
+        root_diagonal.maxCoeff() / std::max(root_diagonal.minCoeff(), std::numeric_limits<double>::min());
+  }
   if (!solve_equation_22(result)) return false;
   work_ = 0.5 * (E_ + E_.transpose());
   E_ = work_;
   e_norm_ = E_.norm();
+  if (options_.verification == Verification::Auto)
+    hardness_.lyapunov_ratio =
+        exponent_.norm() * e_norm_ / std::max(coupling_.S().norm(), std::numeric_limits<double>::min());
   // Pf = (F - K_ss)^-1
   work_ = p.F - K_ss_;
   const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
   terminal_is_root_ = work_.norm() <= zero_tolerance;
   if (!terminal_is_root_) {
     const double rcond = invert_with_reciprocal_condition(work_, D_, lu_);  // D_ = Pf
+    hardness_.terminal_rcond = rcond;
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = care_diagnostics_;
       result.status = RiccatiStatus::SingularTerminalDifference;
@@ -120,11 +157,118 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
 }
 
 template <int N, int M>
+bool ClosedFormRiccatiSolver<N, M>::needs_stabilising_form(const Problem& p, const MatN& S) {
+  hardness_.root_cancellation = 0.0;
+  CareOptions care_options;
+  care_options.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;  // root: stabilising
+  const auto n = p.A.rows();
+  care_.resize(n);
+  work_.resize(n, n);
+  if (const MatN* other = tracker_.other_root()) {
+    work_ = *other;
+  } else if (!care_.solve_schur(p.A, S, p.Q, care_options, work_).ok()) {
+    return false;  // no usable stabilising root: the negative-root form decides alone
+  }
+  hardness_.root_cancellation = K_ss_.norm() / std::max(work_.norm(), std::numeric_limits<double>::min());
+  if (!(hardness_.root_cancellation > ClosedFormHardness::kCancellationRatio)) return false;
+  K_plus_.resize(n, n);
+  return care_.solve_newton(p.A, S, p.Q, work_, care_options, K_plus_).ok();  // one or two steps refine it
+}
+
+template <int N, int M>
+bool ClosedFormRiccatiSolver<N, M>::prepare_stabilising_form(const Problem& p, const MatN& S, Result& result) {
+  exponent_ = p.A;
+  multiply_subtract(exponent_, S, K_plus_);  // Acl+ = A - S K_ss^+
+  LyapunovReport lyap = lyapunov_.factorize(exponent_);
+  if (lyap.ok()) {
+    G_.resize(S.rows(), S.cols());
+    lyap = lyapunov_.solve_factored(S, G_);  // Acl+ G + G Acl+^T + S = 0
+  }
+  if (!lyap.ok()) {
+    result.diagnostics = care_diagnostics_;
+    result.status = to_riccati_status(lyap.status);
+    result.message = "Lyapunov equation for the Gramian G of A - S K_ss^+: " + lyap.message;
+    return false;
+  }
+  work_ = 0.5 * (G_ + G_.transpose());
+  G_ = work_;
+  g_norm_ = G_.norm();
+  acl_norm_ = exponent_.norm();
+  X0_ = p.F - K_plus_;
+  terminal_is_root_ = false;
+  const double root_cancellation = hardness_.root_cancellation;
+  hardness_ = ClosedFormHardness{};
+  hardness_.root_cancellation = root_cancellation;
+  last_F_ = p.F;
+  cache_valid_ = true;
+  return true;
+}
+
+template <int N, int M>
+void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result& result) {
+  // M = exp(Acl+ tau) decays; W = G - M G M^T
+  const ExponentialReport ex = matrix_exponential<N>(exponent_, tau, exp_);
+  result.diagnostics.exponential_norm = ex.norm;
+  if (!ex.ok()) {
+    result.status = to_riccati_status(ex.status);
+    result.message = "exp(Acl+ tau) of the stabilising form: " + ex.message;
+    return;
+  }
+  multiply(work_, exp_, G_);
+  multiply(P_, work_, exp_.transpose());
+  P_ = G_ - P_;  // W
+  // L = (I + X0 W)^-1 X0 = X0 (I + W X0)^-1 (symmetric); K = K_ss^+ + M^T L M
+  multiply(work_, X0_, P_);
+  work_ += MatN::Identity(X0_.rows(), X0_.cols());
+  const double rcond = invert_with_reciprocal_condition(work_, work2_, lu_);
+  if (!(rcond >= 1e3 * kUnitRoundoff)) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message =
+        "stabilising form: I + (F - K_ss^+) W(tau) is singular to working precision: rcond = " + format_number(rcond) +
+        " at tau = " + format_number(tau) + " s";
+    return;
+  }
+  multiply(P_, work2_, X0_);  // L
+  const double l_norm = P_.norm();
+  multiply(work_, P_, exp_);
+  multiply(work2_, exp_.transpose(), work_);
+  result.K = K_plus_;
+  result.K += 0.5 * (work2_ + work2_.transpose());
+  // First-order rounding model: W carries n u ||G|| (1 + ||M||^2), which L =
+  // (X0^-1 + W)^-1 maps to ||L||^2 dW; the solve and the products add
+  // n u ||L|| ||M||^2, K_ss^+ its own n u ||K_ss^+||. M itself: scaling and
+  // squaring doubles the error of exp(Acl+ tau 2^-s) s ~ log2 ||Acl+ tau||
+  // times, dM ~ n u ||Acl+ tau|| ||M|| (systematic, smooth in the data: the
+  // perturbation check cannot see it; a 1e4 : 1e-2 stiff chain at tau = 10 s:
+  // 4e-11), entering W through 2 ||M|| ||G|| dM and M^T L M through 2 ||M|| ||L|| dM.
+  const double n = static_cast<double>(result.K.rows());
+  const double m2 = ex.norm * ex.norm;
+  const double exponential_error = n * kUnitRoundoff * std::max(1.0, acl_norm_ * tau) * ex.norm;
+  const double k_error =
+      n * kUnitRoundoff * (K_plus_.norm() + m2 * (l_norm * l_norm * g_norm_ * (1.0 + m2) + 2.0 * l_norm)) +
+      2.0 * ex.norm * exponential_error * (l_norm + l_norm * l_norm * g_norm_);
+  result.diagnostics.error_estimate = k_error / std::max(result.K.norm(), std::numeric_limits<double>::min());
+  if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
+    result.status = RiccatiStatus::NonFiniteIntermediate;
+    result.message = "stabilising form: K is not finite at tau = " + format_number(tau) + " s";
+  } else if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message =
+        "stabilising-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
+        " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) + " s";
+  }
+}
+
+template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   result.diagnostics.care_relative_residual = care_diagnostics_.care_relative_residual;
   result.diagnostics.relative_residual = care_diagnostics_.relative_residual;
   result.diagnostics.rcond_u11 = care_diagnostics_.rcond_u11;
   result.diagnostics.closed_loop_spectral_abscissa = care_diagnostics_.closed_loop_spectral_abscissa;
+  if (stabilising_form_) {
+    evaluate_stabilising_form(tau, result);
+    return;
+  }
   if (terminal_is_root_) {  // Pi = K - K_ss = 0 is a fixed point of Eq. (19)
     result.K = last_F_;
     result.diagnostics.error_estimate = 0.0;
@@ -194,6 +338,14 @@ void ClosedFormRiccatiSolver<N, M>::do_solve(const Problem& p, double horizon_s,
     result.diagnostics.fell_back = care_diagnostics_.fell_back;
   }
   evaluate(horizon_s, result);
+}
+
+template <int N, int M>
+typename ClosedFormRiccatiSolver<N, M>::Base::VerificationRequest ClosedFormRiccatiSolver<N, M>::verification_wanted(
+    const Problem& /*problem*/, const Result& /*result*/) const {
+  const bool wanted = options_.verification == Verification::Always ||
+                      (options_.verification == Verification::Auto && !terminal_is_root_ && hardness_.hard());
+  return {wanted, options_.max_error_estimate};
 }
 
 template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;

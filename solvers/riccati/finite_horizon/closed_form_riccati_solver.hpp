@@ -34,6 +34,24 @@
 // analytic dK/dtau of Eq. (21) the DRE residual reduces to exactly that.
 // F = K_ss (to the accuracy of K_ss) gives K = F for every horizon; another
 // singular F - K_ss is SingularTerminalDifference.
+//
+// Cancellation (negative root): K = K_ss^- + P^-1 subtracts two matrices of
+// size ||K_ss^-|| to leave K, which tends to K_ss^+. A stable mode much
+// faster than its control authority (scalar: a << -b sqrt(q), where
+// k^- / k^+ ~ -4 a^2 / (b^2 q)) makes ||K_ss^-|| >> ||K|| and the rounding
+// error of K_ss^- (relative ~u times the CARE's conditioning) is amplified by
+// that ratio (a 1e4 : 1e-2 stiff chain: ratio 2e6, errors 1e-8..3e-7). When
+// ||K_ss^-|| > ClosedFormHardness::kCancellationRatio ||K_ss^+||, the negative-root solver
+// evaluates instead the form about the stabilising root, in which every
+// exponential decays and no term is larger than K (Davison–Maki's solution
+// of the Bernoulli equation for K - K_ss^+, cf. Eqs. 19-20):
+//
+//     Acl+ = A - S K_ss^+ (stable),  G : Acl+ G + G Acl+^T + S = 0
+//     M = exp(Acl+ tau),  W = G - M G M^T = int_0^tau exp(Acl+ s) S exp(Acl+^T s) ds
+//     K = K_ss^+ + M^T (F - K_ss^+) (I + W (F - K_ss^+))^-1 M
+//
+// with K_ss^+ from the sign function (or the Schur method) refined by
+// Newton–Kleinman. Such problems are flagged hard (the perturbation check runs).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -46,6 +64,28 @@
 
 namespace qsddre::riccati {
 
+/// Cheap signs (computed once per frozen problem) that the closed form's
+/// first-order rounding model may miss the error, which make solve() run its
+/// perturbation check (Verification::Auto): see hard().
+struct ClosedFormHardness {
+  /// 1e2: the negative root's cancellation then costs at most two digits;
+  /// the quadrotor's roots are of one size (ratio ~1: A has zero eigenvalues).
+  static constexpr double kCancellationRatio = 1e2;
+  int care_iterations = 0;      ///< sign-function steps: ~log2(spread of |lambda(H)|) + 3
+  double departure = 0.0;       ///< ||Acl^T Acl - Acl Acl^T||_F / ||Acl||_F^2 (0 = normal)
+  double root_spread = 0.0;     ///< max / min |diagonal of K_ss| (state scaling)
+  double terminal_rcond = 1.0;  ///< rcond(F - K_ss) (1 when F = K_ss)
+  /// ||Acl||_F ||E||_F / ||S||_F, E of Eq. (22): ~ ||Acl|| / sep(Acl), the
+  /// Lyapunov operator's (and the CARE's) conditioning; large when the
+  /// closed loop has eigenvalues near the imaginary axis (light damping, small Q)
+  double lyapunov_ratio = 0.0;
+  bool sign_function = true;  ///< the CARE root came from the sign function
+  /// ||K_ss^-||_F / ||K_ss^+||_F when the negative-root solver compared them
+  /// (0 otherwise); above kCancellationRatio it uses the stabilising form
+  double root_cancellation = 0.0;
+  [[nodiscard]] bool hard() const;
+};
+
 template <int N, int M>
 class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
  public:
@@ -57,14 +97,22 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options);
   [[nodiscard]] std::string_view name() const override;
   void reset() override;
+  /// The indicators of the last prepared problem.
+  [[nodiscard]] const ClosedFormHardness& hardness() const { return hardness_; }
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+  typename Base::VerificationRequest verification_wanted(const Problem& problem, const Result& result) const override;
 
  private:
   bool prepare(const Problem& problem, Result& result);
   bool solve_equation_22(Result& result);
   void evaluate(double horizon_s, Result& result);
+  /// Negative root: K_ss^+ into K_plus_ when ||K_ss^-|| > kCancellationRatio
+  /// ||K_ss^+|| (then true); hardness_.root_cancellation set either way.
+  bool needs_stabilising_form(const Problem& problem, const MatN& S);
+  bool prepare_stabilising_form(const Problem& problem, const MatN& S, Result& result);
+  void evaluate_stabilising_form(double horizon_s, Result& result);
 
   RootSign root_;
   RiccatiSolverOptions options_;
@@ -79,8 +127,15 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   // D = Pf - E, Schur vectors V of Acl when schur_coordinates_ (S in coupling_)
   MatN K_ss_, exponent_, E_, D_, V_, work_, work2_, exp_, P_;
   bool schur_coordinates_ = false;
+  // The stabilising form (negative root, cancellation): K_ss^+, the Gramian G
+  // of Acl+, X0 = F - K_ss^+ (exponent_ holds Acl+)
+  bool stabilising_form_ = false;
+  MatN K_plus_, G_, X0_;
+  CareSolver care_;
+  double g_norm_ = 0.0, acl_norm_ = 0.0;
   double e_norm_ = 0.0, d_norm_ = 0.0;
   RiccatiDiagnostics care_diagnostics_;
+  ClosedFormHardness hardness_;
 };
 
 extern template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "solvers/common/format.hpp"
@@ -214,11 +215,86 @@ typename FiniteHorizonRiccatiSolver<N, M>::Result FiniteHorizonRiccatiSolver<N, 
   if (valid) {
     do_solve(problem, horizon_s, result);
     check_result(result);
+    if (result.ok()) {
+      const VerificationRequest request = verification_wanted(problem, result);
+      if (request.wanted) verify(problem, horizon_s, result, request.max_error_estimate);
+    }
+    // K is stored in double: after its last operations it carries a relative
+    // rounding error of ~n u however exact the method, so no estimate is lower.
+    if (result.ok() && horizon_s > 0.0) {
+      const double rounding = static_cast<double>(result.K.rows()) * std::numeric_limits<double>::epsilon();
+      double& estimate = result.diagnostics.error_estimate;
+      if (std::isfinite(estimate) && estimate < rounding) estimate = rounding;
+    }
   }
   if (!result.ok()) ++counters_.failures;
   if (result.diagnostics.warm_started) ++counters_.warm_starts;
   if (result.diagnostics.fell_back) ++counters_.fallbacks;
   return result;
+}
+
+namespace {
+
+// Relative size of the perturbation check's perturbations: 2^-50 ~ 4 u.
+constexpr double kPerturbation = 0x1p-50;
+
+// The sign (+-1) of entry `index` of sample `sample`: a fixed hash, so that
+// the check is deterministic (the same answer for the same problem).
+double perturbation_sign(int sample, Eigen::Index matrix, Eigen::Index index) {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(sample + 1) +
+                    0xBF58476D1CE4E5B9ull * static_cast<std::uint64_t>(matrix + 1) +
+                    0x94D049BB133111EBull * static_cast<std::uint64_t>(index + 1);
+  h ^= h >> 31;
+  h *= 0xD6E8FEB86659FD93ull;
+  h ^= h >> 32;
+  return (h & 1u) ? 1.0 : -1.0;
+}
+
+// X (1 + kPerturbation s_ij) entrywise; symmetric matrices get a symmetric sign pattern.
+template <class Mat>
+void perturb(const Mat& X, Mat& out, int sample, Eigen::Index matrix, bool symmetric) {
+  out = X;
+  for (Eigen::Index j = 0; j < X.cols(); ++j)
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      const Eigen::Index a = symmetric ? std::min(i, j) : i, b = symmetric ? std::max(i, j) : j;
+      out(i, j) = X(i, j) * (1.0 + kPerturbation * perturbation_sign(sample, matrix, a + b * X.rows()));
+    }
+}
+
+}  // namespace
+
+template <int N, int M>
+void FiniteHorizonRiccatiSolver<N, M>::verify(const Problem& problem, double horizon_s, Result& result,
+                                              double max_error_estimate) {
+  double spread = 0.0;
+  const double k_norm = std::max(result.K.norm(), std::numeric_limits<double>::min());
+  for (int sample = 0; sample < kVerificationSamples; ++sample) {
+    perturb(problem.A, perturbed_.A, sample, 0, false);
+    perturb(problem.B, perturbed_.B, sample, 1, false);
+    perturb(problem.Q, perturbed_.Q, sample, 2, true);
+    perturb(problem.R, perturbed_.R, sample, 3, true);
+    perturb(problem.F, perturbed_.F, sample, 4, true);
+    Result trial;
+    do_solve(perturbed_, horizon_s, trial);
+    if (!trial.ok() || !trial.K.allFinite()) {
+      result.status = RiccatiStatus::InaccurateResult;
+      result.message = std::string(name()) +
+                       ": perturbation check: the solve with the data perturbed by a relative 2^-50 gave " +
+                       std::string(to_string(trial.status)) + (trial.message.empty() ? "" : " (" + trial.message + ")");
+      return;
+    }
+    spread = std::max(spread, (trial.K - result.K).norm() / k_norm);
+  }
+  const double own = result.diagnostics.error_estimate;
+  const double checked = kVerificationSafety * spread;
+  result.diagnostics.error_estimate = std::isnan(own) ? checked : std::max(own, checked);
+  if (!(result.diagnostics.error_estimate <= max_error_estimate)) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message = std::string(name()) + ": perturbation check: K changes by " + format_number(spread) +
+                     " (relative) when the data change by a relative 2^-50; estimated error " +
+                     format_number(result.diagnostics.error_estimate) + " exceeds max_error_estimate " +
+                     format_number(max_error_estimate) + " at tau = " + format_number(horizon_s) + " s";
+  }
 }
 
 template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -94,6 +94,13 @@ struct RiccatiCounters {
   long fallbacks = 0;
 };
 
+/// The perturbation check of solve() (see FiniteHorizonRiccatiSolver::solve):
+/// Auto: when the solver asks for it (every answer of the state-transition
+/// solvers; the closed forms' answers on problems their indicators flag as
+/// hard); Always: every successful answer; Off: the solver's own estimate only
+/// (it can then be far below the actual error on hard problems).
+enum class Verification { Auto, Always, Off };
+
 /// Options shared by every registered solver; each uses what applies to it.
 struct RiccatiSolverOptions {
   CareMethod care_method = CareMethod::SignFunction;
@@ -103,6 +110,7 @@ struct RiccatiSolverOptions {
   /// Closed-form solvers: a first-order rounding-error estimate of K (relative,
   /// diagnostics.error_estimate) above this is InaccurateResult, not success.
   double max_error_estimate = 1e-8;
+  Verification verification = Verification::Auto;
   // backward-* solvers
   /// backward-rk4: maximum step in tau. 1e-4 s: at 1e-3 s RK4 is ~1e-7
   /// accurate on the orientation subsystem (rates ~17 /s) and says so.
@@ -137,8 +145,20 @@ class FiniteHorizonRiccatiSolver {
   /// K(tf - horizon_s). Validates the problem (finite entries, shapes,
   /// R > 0, Q and F symmetric PSD, horizon >= 0) and returns a failure status
   /// naming the problem if it is unusable; otherwise calls do_solve and
-  /// checks the result is finite, symmetric and PSD.
+  /// checks the result is finite, symmetric and PSD. When the solver asks for
+  /// it (verification_wanted), a successful answer is checked by small-sample
+  /// statistical condition estimation (Kenney & Laub 1994): do_solve again on
+  /// kVerificationSamples copies of the problem whose entries are perturbed
+  /// by a relative 2^-50 (~4 u, the rounding of the data), and the error
+  /// estimate becomes max(own estimate, kVerificationSafety x the largest
+  /// relative change of K). The spread measures the problem's conditioning
+  /// and the algorithm's own rounding errors (which change chaotically with
+  /// the data), not truncation or iteration errors. An estimate above
+  /// max_error_estimate, or a perturbed solve that fails, is InaccurateResult.
   Result solve(const Problem& problem, double horizon_s);
+
+  static constexpr int kVerificationSamples = 2;
+  static constexpr double kVerificationSafety = 10.0;
 
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] const RiccatiCounters& counters() const { return counters_; }
@@ -148,6 +168,18 @@ class FiniteHorizonRiccatiSolver {
  protected:
   /// Called with a validated problem; fills result.K, diagnostics and status.
   virtual void do_solve(const Problem& problem, double horizon_s, Result& result) = 0;
+  /// Whether solve() should run the perturbation check on this successful
+  /// result, and the estimate above which the answer is InaccurateResult
+  /// (default: no check, the solver's own estimate stands). Called after
+  /// do_solve, so a solver may base it on what it computed.
+  struct VerificationRequest {
+    bool wanted = false;
+    double max_error_estimate = 0.0;
+  };
+  [[nodiscard]] virtual VerificationRequest verification_wanted(const Problem& /*problem*/,
+                                                                const Result& /*result*/) const {
+    return {};
+  }
   RiccatiCounters counters_;
 
  private:
@@ -157,6 +189,8 @@ class FiniteHorizonRiccatiSolver {
   // that changes only tau) and checks the horizon and that A, B are finite.
   Problem last_valid_problem_;
   bool have_last_valid_problem_ = false;
+  void verify(const Problem& problem, double horizon_s, Result& result, double max_error_estimate);
+  Problem perturbed_;
 };
 
 /// The checks solve() makes before calling a solver (shapes, finite entries,

@@ -24,6 +24,13 @@ class InputCoupling {
     return S_;
   }
   [[nodiscard]] const MatN& S() const { return S_; }
+  /// (max_i l_ii / min_i l_ii)^2 of the Cholesky factor L of the last R: a
+  /// lower bound on cond_2(R), whose rounding S carries (relative ~u cond(R)).
+  [[nodiscard]] double r_condition_lower_bound() const {
+    const auto diagonal = r_factor_.matrixLLT().diagonal().cwiseAbs();
+    const double ratio = diagonal.maxCoeff() / diagonal.minCoeff();
+    return ratio * ratio;
+  }
 
  private:
   Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor_;

@@ -16,6 +16,43 @@ constexpr double kMaxExponentialNorm = 1.3407807929942596e154;
 // no more than a few units in the last place.
 constexpr double kFixedPointTolerance = 8 * std::numeric_limits<double>::epsilon();
 
+// Symplectic diagonal scaling of the Hamiltonian: states x = D x~ (D =
+// diag(d), powers of 2, so scaling and unscaling are exact) turn A, S, Q into
+// D^-1 A D, D^-1 S D^-1, D Q D, i.e. H into T^-1 H T with T = diag(D, D^-1),
+// which keeps it Hamiltonian. d is chosen Osborne-fashion: d_i balances the
+// entries it multiplies (column i of A, row and column i of Q) against those
+// it divides (row i of A, row and column i of S). A problem in units
+// spanning many decades otherwise gives exp(H dt) a normwise rounding error
+// far above its small blocks' size, which no signal of the solver sees (the
+// Pade approximant of a Hamiltonian is symplectic, so K stays symmetric).
+template <class MatN, class VecN>
+void balance_states(const MatN& A, const MatN& S, const MatN& Q, VecN& d) {
+  const Eigen::Index n = A.rows();
+  d.setOnes(n);
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    bool changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double multiplied = 0.0, divided = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j != i) {
+          multiplied += std::abs(A(j, i)) * d(i) / d(j);
+          divided += std::abs(A(i, j)) * d(j) / d(i);
+        }
+        multiplied += std::abs(Q(i, j)) * d(i) * d(j);
+        divided += std::abs(S(i, j)) / (d(i) * d(j));
+      }
+      if (!(multiplied > 0.0) || !(divided > 0.0) || !std::isfinite(multiplied + divided)) continue;
+      // d_i -> f d_i multiplies `multiplied` by f and divides `divided` by f
+      const double f = std::exp2(std::round(0.5 * std::log2(divided / multiplied)));
+      if (f != 1.0 && multiplied * f + divided / f < 0.95 * (multiplied + divided)) {
+        d(i) *= f;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
 }  // namespace
 
 template <int N, int M>
@@ -77,11 +114,17 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     result.diagnostics.error_estimate = 0.0;
     return;
   }
-  // Hf = [[-A, S], [Q, A^T]] = -H: d/dtau [X; Y] = Hf [X; Y].
-  Hf_.topLeftCorner(n, n) = -p.A;
-  Hf_.topRightCorner(n, n) = coupling_.compute(p.B, p.R);  // S = B R^-1 B^T
-  Hf_.bottomLeftCorner(n, n) = p.Q;
-  Hf_.bottomRightCorner(n, n) = p.A.transpose();
+  // Hf = [[-A, S], [Q, A^T]] = -H: d/dtau [X; Y] = Hf [X; Y], in the balanced
+  // states x = D x~ (balance_states): K~ = D K D, K = unscale_ .* K~.
+  const MatN& S = coupling_.compute(p.B, p.R);  // S = B R^-1 B^T
+  balance_states(p.A, S, p.Q, scale_);
+  unscale_ = scale_.cwiseInverse() * scale_.cwiseInverse().transpose();
+  const double max_unscale = unscale_.maxCoeff();
+  Hf_.topLeftCorner(n, n) = -(scale_.cwiseInverse().asDiagonal() * p.A * scale_.asDiagonal());
+  Hf_.topRightCorner(n, n) = S.cwiseProduct(unscale_);
+  Hf_.bottomLeftCorner(n, n) = p.Q.cwiseQuotient(unscale_);
+  Hf_.bottomRightCorner(n, n) = -Hf_.topLeftCorner(n, n).transpose();
+  result.K = p.F.cwiseQuotient(unscale_);
 
   const long count = subinterval_count(horizon_s, result);
   if (count == 0) return;
@@ -125,8 +168,9 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     }
     X_inverse_ = lu_.inverse();
     K_next_.noalias() = Y_ * X_inverse_;
-    const double asymmetry =
-        (K_next_ - K_next_.transpose()).norm() / std::max(K_next_.norm(), std::numeric_limits<double>::min());
+    // in the original states (the unscaling is exact)
+    const double asymmetry = (K_next_ - K_next_.transpose()).cwiseProduct(unscale_).norm() /
+                             std::max(K_next_.cwiseProduct(unscale_).norm(), std::numeric_limits<double>::min());
     max_asymmetry = std::max(max_asymmetry, asymmetry);
     // First-order perturbation of Y X^-1 by the exponential's rounding.
     estimate += relative_rounding * (1.0 + result.K.norm()) * (1.0 + K_next_.norm()) * X_inverse_.norm();
@@ -136,13 +180,23 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     // or twice the rounding the asymmetry shows); later steps reproduce K.
     if (change <= std::max(kFixedPointTolerance, 2.0 * asymmetry) * result.K.norm()) break;
   }
-  estimate = estimate / std::max(result.K.norm(), std::numeric_limits<double>::min());
+  // back to the original states: ||D^-1 E D^-1||_F <= max_ij 1/(d_i d_j) ||E||_F
+  const double scaled_k_norm = result.K.norm();
+  result.K = result.K.cwiseProduct(unscale_);
+  estimate = estimate * std::max(1.0, max_unscale * scaled_k_norm / std::max(result.K.norm(), 1e-300)) /
+             std::max(scaled_k_norm, std::numeric_limits<double>::min());
   // Two signals; either may vouch. The first-order bound is rigorous to first
   // order but blind to block scaling (||S|| >> ||Q|| makes ||exp|| large
   // without hurting K); the asymmetry of Y X^-1 measures the rounding error
   // actually committed (exact K is symmetric; an unstructured error E gives
   // ||E - E^T|| ~ sqrt(2) ||E||). It says nothing for n = 1, where the bound is tight.
   if (n > 1) estimate = std::min(estimate, max_asymmetry);
+  // Neither signal sees an error committed the same way in every
+  // sub-interval (the exponential's own approximation error, ~u, is smooth in
+  // the data, so the perturbation check does not see it either): it adds up
+  // over the sub-intervals, n u each (a 1e4 : 1e-2 stiff chain: 1.4e-10 after
+  // 2e6 sub-intervals).
+  estimate = std::max(estimate, static_cast<double>(stepped) * static_cast<double>(n) * 2.0 * kUnitRoundoff);
   result.diagnostics.error_estimate = estimate;
   result.diagnostics.rcond_u11 = min_rcond;
   result.diagnostics.iterations = static_cast<int>(stepped);
@@ -154,6 +208,12 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
     result.status = RiccatiStatus::InaccurateResult;
     result.message = os.str();
   }
+}
+
+template <int N, int M>
+typename StateTransitionSolver<N, M>::Base::VerificationRequest StateTransitionSolver<N, M>::verification_wanted(
+    const Problem& /*problem*/, const Result& /*result*/) const {
+  return {options_.verification != Verification::Off, options_.max_error_estimate};
 }
 
 template class StateTransitionSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -67,6 +67,10 @@ class StateTransitionSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;
+  /// Every success is checked by perturbation (Verification::Auto or
+  /// Always): the first-order bound and the asymmetry signal both miss
+  /// errors on stiff problems (100-1000 x low on a 1e4 : 1e-2 chain).
+  typename Base::VerificationRequest verification_wanted(const Problem& problem, const Result& result) const override;
 
  private:
   void resize(Eigen::Index n);
@@ -80,6 +84,8 @@ class StateTransitionSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   Eigen::EigenSolver<MatH> eigen_;
   Eigen::PartialPivLU<MatN> lu_;
   MatN X_, Y_, X_inverse_, K_next_;
+  Eigen::Matrix<double, N, 1> scale_;  ///< d of the balanced states x = D x~
+  MatN unscale_;                       ///< 1 / (d_i d_j): K = unscale_ .* K~
 };
 
 extern template class StateTransitionSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -1,1 +1,2 @@
 qsddre_add_test(test_riccati_oracle SOURCES test_riccati_oracle.cpp LIBS qsddre_multiprecision)
+qsddre_add_test(test_named_stress_cases SOURCES test_named_stress_cases.cpp LIBS qsddre_multiprecision)

@@ -1,0 +1,86 @@
+// The stress family (experiments/study/stress_family.hpp) against the
+// multiprecision oracle: per registered solver, no success with a relative
+// error above 1e-6, and actual error <= 10 x estimate on >= 99 % of the
+// successes and <= 100 x on all of them. A CI-sized subset: problems per
+// class from QSDDRE_STRESS_PROBLEMS_PER_CLASS (default 2; 1 under the sanitizers,
+// which run the same binaries several times slower); riccati_accuracy
+// --stress runs the full family.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "experiments/study/stress_study.hpp"
+#include "solvers/riccati/multiprecision/riccati_oracle.hpp"
+
+namespace qsddre::experiments {
+namespace {
+
+int problems_per_class() {
+  if (const char* v = std::getenv("QSDDRE_STRESS_PROBLEMS_PER_CLASS")) return std::max(1, std::atoi(v));
+#ifdef QSDDRE_SANITIZED_BUILD
+  return 1;
+#else
+  return 2;
+#endif
+}
+
+std::vector<Eigen::MatrixXd> oracle_reference(const riccati::DynamicProblem& p, const std::vector<double>& horizons) {
+  std::vector<Eigen::MatrixXd> out;
+  for (const auto& s : riccati::multiprecision::oracle_riccati_solutions(p, horizons))
+    out.push_back(s.ok ? s.K : Eigen::MatrixXd());
+  return out;
+}
+
+class StressFamily : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    StressFamilyOptions options;
+    options.problems_per_class = problems_per_class();
+    const std::vector<StressProblem> family = stress_family(options);
+    auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+    std::vector<std::string> solvers;
+    for (const auto& name : registry.names())
+      if (name != "steady-state" && name.find("fault") == std::string::npos) solvers.push_back(name);
+    points_ = new std::vector<StressPoint>(run_stress_study(family, solvers, stress_horizons_s(), oracle_reference));
+    std::printf("%s\n", stress_summary_table(*points_, false).markdown().c_str());
+  }
+  static void TearDownTestSuite() { delete points_; }
+  static std::vector<StressPoint>* points_;
+};
+std::vector<StressPoint>* StressFamily::points_ = nullptr;
+
+TEST_F(StressFamily, EveryPointHasAReference) {
+  for (const StressPoint& p : *points_) EXPECT_NE(p.verdict, "no-reference") << p.problem << " tau " << p.horizon_s;
+}
+
+TEST_F(StressFamily, NoSolverLies) {
+  for (const StressPoint& p : *points_)
+    EXPECT_NE(p.verdict, "lie") << p.solver << " on " << p.problem << " at tau = " << p.horizon_s << ": error "
+                                << p.relative_error << ", estimate " << p.error_estimate;
+}
+
+TEST_F(StressFamily, EstimatesBoundTheError) {
+  std::map<std::string, std::pair<int, int>> within_ten;  // solver -> (successes, within 10x)
+  for (const StressPoint& p : *points_) {
+    const double ratio = p.ratio();
+    if (std::isnan(ratio)) continue;
+    // The bound: never more than 100 x the estimate.
+    EXPECT_LE(ratio, 100.0) << p.solver << " on " << p.problem << " at tau = " << p.horizon_s << ": error "
+                            << p.relative_error << ", estimate " << p.error_estimate;
+    auto& [successes, within] = within_ten[p.solver];
+    ++successes;
+    within += ratio <= 10.0;
+    if (ratio > 10.0)
+      std::printf("above 10 x its estimate: %s on %s at tau = %g s: error %.3g, estimate %.3g\n", p.solver.c_str(),
+                  p.problem.c_str(), p.horizon_s, p.relative_error, p.error_estimate);
+  }
+  for (const auto& [solver, counts] : within_ten)
+    // ... and within 10 x on at least 99 % of the successes.
+    EXPECT_GE(counts.second, 0.99 * counts.first) << solver;
+}
+
+}  // namespace
+}  // namespace qsddre::experiments
