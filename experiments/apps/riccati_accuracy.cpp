@@ -5,7 +5,8 @@
 // curve file per problem and the figures. With --stress: the stress family
 // (experiments/study/stress_family.hpp) against the multiprecision oracle
 // instead: every point (table.csv), the summary per solver (summary.csv,
-// summary.md) and per class and solver (summary_by_class.csv).
+// summary.md), per class and solver (summary_by_class.csv) and the breakdown
+// theory's prediction against the measurement per problem (breakdown.csv).
 #include "experiments/study/riccati_accuracy.hpp"
 
 #include <CLI/CLI.hpp>
@@ -68,6 +69,7 @@ int run_stress(const std::filesystem::path& out_dir, std::vector<std::string> so
   output.files.emplace_back("summary.csv", summary.csv());
   output.files.emplace_back("summary.md", summary.markdown());
   output.files.emplace_back("summary_by_class.csv", qe::stress_summary_table(points, true).csv());
+  output.files.emplace_back("breakdown.csv", qe::stress_breakdown_table(family, points, options).csv());
   std::cout << summary.markdown();
   qe::write_experiment_output(out_dir, output, {"riccati_accuracy", std::vector<std::string>(argv, argv + argc), 0},
                               false, std::cerr);

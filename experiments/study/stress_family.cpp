@@ -240,6 +240,19 @@ std::vector<StressProblem> stress_family(const StressFamilyOptions& options) {
       family.push_back({classes[c], std::move(s)});
     }
   }
+  if (options.named_problems) {
+    MatrixXd A(2, 2);
+    A << -1, 5, 0, -20;
+    family.push_back(
+        {"non_normal",
+         {"non_normal_named_n2", "A = [[-1, 5], [0, -20]], B = Q = R = F = I", unit_weights(A, identity(2))}});
+    MatrixXd chain(3, 3), e1 = MatrixXd::Zero(3, 1);
+    chain << -1e4, 0, 0, 1, -1, 0, 0, 1, -0.01;
+    e1(0, 0) = 1.0;
+    family.push_back({"stiff",
+                      {"stiff_named_chain_n3", "chain -1e4 -> -1 -> -0.01 driven at its fast end, unit weights",
+                       unit_weights(chain, e1)}});
+  }
   return family;
 }
 

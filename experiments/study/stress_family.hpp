@@ -33,6 +33,10 @@ struct StressProblem {
 
 struct StressFamilyOptions {
   int problems_per_class = 8;
+  /// Also the two named problems (the family's regression cases):
+  ///   non_normal_named_n2  A = [[-1, 5], [0, -20]], B = Q = R = F = I
+  ///   stiff_named_chain_n3 A = [[-1e4, 0, 0], [1, -1, 0], [0, 1, -0.01]], B = e1, Q = I, R = 1, F = I
+  bool named_problems = true;
   std::uint64_t seed = 20261217;
 };
 

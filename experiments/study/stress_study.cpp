@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "experiments/study/breakdown_theory.hpp"
 #include "experiments/study/riccati_accuracy.hpp"
 
 namespace qsddre::experiments {
@@ -133,6 +134,38 @@ Table stress_points_table(const std::vector<StressPoint>& points) {
   for (const StressPoint& p : points)
     table.add_row({p.solver, p.problem, p.problem_class, std::to_string(p.n), Table::number(p.horizon_s, 4), p.status,
                    Table::number(p.relative_error, 4), Table::number(p.error_estimate, 4), p.verdict});
+  return table;
+}
+
+double departure_from_normality(const Eigen::MatrixXd& A) {
+  const double norm2 = A.squaredNorm();
+  return norm2 > 0.0 ? (A.transpose() * A - A * A.transpose()).norm() / norm2 : 0.0;
+}
+
+Table stress_breakdown_table(const std::vector<StressProblem>& problems, const std::vector<StressPoint>& points,
+                             const riccati::RiccatiSolverOptions& options) {
+  Table table({"solver", "problem", "class", "departure", "predicted_breakdown_horizon_s", "max_accurate_horizon_s",
+               "prediction_holds"});
+  for (const std::string solver : {"lyapunov-positive", "state-transition"}) {
+    for (const StressProblem& problem : problems) {
+      const riccati::DynamicProblem& p = problem.study.problem;
+      const BreakdownPrediction prediction = predicted_breakdown(solver, p, hamiltonian_rates(p), options);
+      // points of this solver and problem, in horizon order
+      double max_accurate = 0.0;
+      bool broken = false, holds = true, any = false;
+      for (const StressPoint& point : points) {
+        if (point.solver != solver || point.problem != problem.study.name || point.verdict == "no-reference") continue;
+        any = true;
+        const bool accurate = point.verdict == "accurate";
+        if (!accurate && point.horizon_s < prediction.horizon_s) holds = false;
+        if (!accurate) broken = true;
+        if (accurate && !broken) max_accurate = point.horizon_s;
+      }
+      if (!any) continue;
+      table.add_row({solver, problem.study.name, problem.problem_class, Table::number(departure_from_normality(p.A), 3),
+                     Table::number(prediction.horizon_s, 3), Table::number(max_accurate, 4), holds ? "yes" : "no"});
+    }
+  }
   return table;
 }
 

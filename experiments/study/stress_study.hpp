@@ -55,4 +55,17 @@ struct StressPoint {
 [[nodiscard]] Table stress_summary_table(const std::vector<StressPoint>& points, bool by_class);
 [[nodiscard]] Table stress_points_table(const std::vector<StressPoint>& points);
 
+/// ||A^T A - A A^T||_F / ||A||_F^2 of the open loop (0: A normal).
+[[nodiscard]] double departure_from_normality(const Eigen::MatrixXd& A);
+
+/// The breakdown theory (breakdown_theory.hpp) on the stress family, for
+/// lyapunov-positive and state-transition: per problem, the open loop's
+/// departure from normality, the predicted breakdown horizon, the largest
+/// horizon up to which every point was accurate (measured), and whether the
+/// prediction held (yes: every point below the predicted horizon accurate;
+/// no: an earlier point was not).
+[[nodiscard]] Table stress_breakdown_table(const std::vector<StressProblem>& problems,
+                                           const std::vector<StressPoint>& points,
+                                           const riccati::RiccatiSolverOptions& options = stress_solver_options());
+
 }  // namespace qsddre::experiments

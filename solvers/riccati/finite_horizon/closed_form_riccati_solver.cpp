@@ -17,6 +17,7 @@ namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
 constexpr int kHardSignIterations = 12;
 constexpr double kHardDeparture = 0.1;
+constexpr double kHardDepartureNegativeRoot = 1.0;
 constexpr double kHardRootSpread = 1e6;
 constexpr double kHardTerminalRcond = 1e-6;
 constexpr double kHardLyapunovRatio = 100.0;
@@ -28,8 +29,13 @@ bool ClosedFormHardness::hard() const {
   // orientation warm row with and without the indicators) and flag the
   // stress family's hard classes (papers/solver-study, "Stress family"):
   // A = [[-1, 5], [0, -20]] has departure 0.33, lightly damped oscillators
-  // Lyapunov ratios of 1e2..1e4.
-  return !sign_function || care_iterations > kHardSignIterations || departure > kHardDeparture ||
+  // Lyapunov ratios of 1e2..1e4. The departure threshold is lower for the
+  // positive root, whose growing exp(-Acl tau) non-normality inflates beyond
+  // the rounding model; the negative root's decays, and its Acl on the
+  // quadrotor's orientation subsystem has departure 0.88 (a double
+  // integrator's closed loop is far from normal) with accurate answers.
+  const double departure_threshold = positive_root ? kHardDeparture : kHardDepartureNegativeRoot;
+  return !sign_function || care_iterations > kHardSignIterations || departure > departure_threshold ||
          root_spread > kHardRootSpread || terminal_rcond < kHardTerminalRcond ||
          !(lyapunov_ratio <= kHardLyapunovRatio) || root_cancellation > kCancellationRatio;
 }
@@ -107,6 +113,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   hardness_ = ClosedFormHardness{};
   hardness_.root_cancellation = root_cancellation;
   if (options_.verification == Verification::Auto) {  // only Auto uses them
+    hardness_.positive_root = root_ == RootSign::Stabilizing;
     hardness_.sign_function = options_.care_method == CareMethod::SignFunction && !care.fell_back;
     hardness_.care_iterations = care.iterations;
     multiply(work_, exponent_.transpose(), exponent_);
