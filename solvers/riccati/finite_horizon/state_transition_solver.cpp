@@ -118,6 +118,9 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
   // states x = D x~ (balance_states): K~ = D K D, K = unscale_ .* K~.
   const MatN& S = coupling_.compute(p.B, p.R);  // S = B R^-1 B^T
   balance_states(p.A, S, p.Q, scale_);
+  // n = 1: a scalar has no scaling to correct, and the first-order bound
+  // below is not invariant under it (its 1 + ||K|| terms grow with d^2)
+  if (n == 1) scale_.setOnes(n);
   unscale_ = scale_.cwiseInverse() * scale_.cwiseInverse().transpose();
   const double max_unscale = unscale_.maxCoeff();
   Hf_.topLeftCorner(n, n) = -(scale_.cwiseInverse().asDiagonal() * p.A * scale_.asDiagonal());
