@@ -15,11 +15,11 @@
 #include "experiments/core/command_line.hpp"
 #include "experiments/core/experiment_output.hpp"
 #include "experiments/core/plugin_arguments.hpp"
-#include "solvers/riccati/solver_options.hpp"
-#include "solvers/riccati/solver_registry.hpp"
 #include "experiments/study/quadrotor_problems.hpp"
 #include "experiments/study/stress_study.hpp"
 #include "solvers/riccati/multiprecision/riccati_oracle.hpp"
+#include "solvers/riccati/solver_options.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qe = qsddre::experiments;
 

@@ -8,6 +8,7 @@
 
 #include "experiments/study/breakdown_theory.hpp"
 #include "experiments/study/riccati_accuracy.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 
@@ -37,13 +38,13 @@ std::vector<StressPoint> run_stress_study(const std::vector<StressProblem>& prob
                                           const std::vector<std::string>& solvers,
                                           const std::vector<double>& horizons_s, const StressReference& reference,
                                           const riccati::RiccatiSolverOptions& options) {
-  auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+  auto& registry = riccati::riccati_solver_registry();
   std::vector<StressPoint> points;
   for (const StressProblem& problem : problems) {
     const riccati::DynamicProblem& p = problem.study.problem;
     const std::vector<Eigen::MatrixXd> K_ref = reference(p, horizons_s);
     for (const std::string& name : solvers) {
-      auto solver = registry.create(name, options);
+      auto solver = registry.create<riccati::DynamicRiccatiSolver>(name, options);
       const bool skipped = name.rfind("backward-", 0) == 0 && p.A.rows() > kMaxBackwardIntegrationSize;
       for (std::size_t h = 0; h < horizons_s.size(); ++h) {
         StressPoint point{name,

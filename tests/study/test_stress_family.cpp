@@ -14,6 +14,7 @@
 
 #include "experiments/study/stress_study.hpp"
 #include "solvers/riccati/multiprecision/riccati_oracle.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::experiments {
 namespace {
@@ -40,7 +41,7 @@ class StressFamily : public ::testing::Test {
     StressFamilyOptions options;
     options.problems_per_class = problems_per_class();
     const std::vector<StressProblem> family = stress_family(options);
-    auto& registry = riccati::riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>();
+    auto& registry = riccati::riccati_solver_registry();
     std::vector<std::string> solvers;
     for (const auto& name : registry.names())
       if (name != "steady-state" && name.find("fault") == std::string::npos) solvers.push_back(name);

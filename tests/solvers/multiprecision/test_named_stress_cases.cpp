@@ -16,6 +16,7 @@
 
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/multiprecision/riccati_oracle.hpp"
+#include "solvers/riccati/solver_registry.hpp"
 
 namespace qsddre::riccati {
 namespace {
@@ -40,7 +41,7 @@ struct Outcome {
 };
 
 Outcome solve_against_oracle(const std::string& solver_name, const DynamicProblem& p, double tau) {
-  auto solver = riccati_solver_registry<Eigen::Dynamic, Eigen::Dynamic>().create(solver_name, RiccatiSolverOptions{});
+  auto solver = riccati_solver_registry().create<DynamicRiccatiSolver>(solver_name, RiccatiSolverOptions{});
   const auto oracle = multiprecision::oracle_riccati_solution(p, tau);
   EXPECT_TRUE(oracle.ok && oracle.cross_checked) << oracle.message;
   Outcome out{solver->solve(p, tau), std::nan("")};
