@@ -53,6 +53,15 @@ void set_solver_option(RiccatiSolverOptions& o, std::string_view key, std::strin
       o.warm_start = WarmStart::Off;
     else
       throw bad_value(key, value, "valid choices: on, off");
+  } else if (key == "verification") {
+    if (value == "auto")
+      o.verification = Verification::Auto;
+    else if (value == "always")
+      o.verification = Verification::Always;
+    else if (value == "off")
+      o.verification = Verification::Off;
+    else
+      throw bad_value(key, value, "valid choices: auto, always, off");
   } else if (key == "imaginary_axis_tolerance") {
     o.imaginary_axis_tolerance = number(key, value, 0.0, true);
   } else if (key == "max_error_estimate") {

@@ -4,7 +4,8 @@
 // solvers declare (RiccatiSolverRegistry::declare_options).
 //
 // KEY is a field of RiccatiSolverOptions (finite_horizon_riccati_solver.hpp:
-// care_method = sign-function | schur | newton, warm_start = on | off, or a
+// care_method = sign-function | schur | newton, warm_start = on | off,
+// verification = auto | always | off, or a
 // number: imaginary_axis_tolerance, max_error_estimate, max_step_s,
 // max_integration_steps, relative_tolerance, absolute_tolerance,
 // subinterval_s, max_subintervals) or an outside solver's own key, stored as

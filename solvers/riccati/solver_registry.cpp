@@ -43,14 +43,18 @@ void add_builtins(RiccatiSolverRegistry& registry) {
     keys.insert(keys.end(), more.begin(), more.end());
     return keys;
   };
-  registry.declare_options("lyapunov-negative", with(care, {"max_error_estimate"}));
-  registry.declare_options("lyapunov-positive", with(care, {"max_error_estimate"}));
+  // "verification" (auto | always | off): the perturbation check of every
+  // finite-horizon solver (FiniteHorizonRiccatiSolver::solve).
+  registry.declare_options("lyapunov-negative", with(care, {"max_error_estimate", "verification"}));
+  registry.declare_options("lyapunov-positive", with(care, {"max_error_estimate", "verification"}));
   registry.declare_options("steady-state", care);
-  registry.declare_options("backward-rk4", {"max_step_s", "max_integration_steps", "max_error_estimate"});
-  registry.declare_options("backward-cvode",
-                           {"relative_tolerance", "absolute_tolerance", "max_integration_steps", "max_error_estimate"});
-  registry.declare_options("state-transition", {"max_error_estimate"});
-  registry.declare_options("state-transition-stepped", {"subinterval_s", "max_subintervals", "max_error_estimate"});
+  registry.declare_options("backward-rk4",
+                           {"max_step_s", "max_integration_steps", "max_error_estimate", "verification"});
+  registry.declare_options("backward-cvode", {"relative_tolerance", "absolute_tolerance", "max_integration_steps",
+                                              "max_error_estimate", "verification"});
+  registry.declare_options("state-transition", {"max_error_estimate", "verification"});
+  registry.declare_options("state-transition-stepped",
+                           {"subinterval_s", "max_subintervals", "max_error_estimate", "verification"});
 }
 
 }  // namespace

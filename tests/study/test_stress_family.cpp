@@ -83,5 +83,36 @@ TEST_F(StressFamily, EstimatesBoundTheError) {
     EXPECT_GE(counts.second, 0.99 * counts.first) << solver;
 }
 
+// Found by the full family (4 problems per class and more; the CI subset
+// above has 2): lyapunov-positive on fast unstable open loops, where
+// ||exp(-Acl tau)|| reaches 1e20 .. 1e83 and Eq. (21) loses the slow modes
+// in the rounding of P. fast_unstable_3_n8 at 0.1 s returned success with
+// error 4.2e-6 and estimate 4.4e-12; fast_unstable_4_n12 at 1 s error 3e-9,
+// estimate 4e-11. The cross-check against the decaying form must make each
+// estimate bound its error (within 10 x, the family's bound) or the answer a failure.
+TEST(StressFamilyRegression, PositiveRootOnFastUnstableLoopsVouchesOrFails) {
+  StressFamilyOptions options;
+  options.problems_per_class = 5;
+  options.named_problems = false;
+  int checked = 0;
+  for (const StressProblem& s : stress_family(options)) {
+    const bool n8 = s.study.name == "fast_unstable_3_n8", n12 = s.study.name == "fast_unstable_4_n12";
+    if (!n8 && !n12) continue;
+    const double tau = n8 ? 0.1 : 1.0;
+    const auto oracle = riccati::multiprecision::oracle_riccati_solution(s.study.problem, tau);
+    ASSERT_TRUE(oracle.ok) << oracle.message;
+    auto solver = riccati::riccati_solver_registry().create<riccati::DynamicRiccatiSolver>("lyapunov-positive");
+    const auto result = solver->solve(s.study.problem, tau);
+    ++checked;
+    if (!result.ok()) continue;
+    const double error = (result.K - oracle.K).norm() / oracle.K.norm();
+    std::printf("%s at %g s: error %.3g, estimate %.3g\n", s.study.name.c_str(), tau, error,
+                result.diagnostics.error_estimate);
+    EXPECT_LE(error, 1e-6) << s.study.name;  // the study's "lie" threshold
+    EXPECT_LE(error, 10.0 * result.diagnostics.error_estimate) << s.study.name;
+  }
+  EXPECT_EQ(checked, 2);  // both problems are still in the family
+}
+
 }  // namespace
 }  // namespace qsddre::experiments

@@ -128,6 +128,14 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   work_ = 0.5 * (E_ + E_.transpose());
   E_ = work_;
   e_norm_ = E_.norm();
+  if (root_ == RootSign::Stabilizing) {  // the decaying form of the cross-check (see evaluate)
+    K_plus_ = K_ss_;
+    stable_exponent_ = -exponent_;  // Acl, stable
+    G_ = -E_;                       // Acl G + G Acl^T + S = 0
+    g_norm_ = e_norm_;
+    acl_norm_ = exponent_.norm();
+    X0_ = p.F - K_ss_;
+  }
   if (options_.verification == Verification::Auto)
     hardness_.lyapunov_ratio =
         exponent_.norm() * e_norm_ / std::max(coupling_.S().norm(), std::numeric_limits<double>::min());
@@ -184,9 +192,9 @@ bool ClosedFormRiccatiSolver<N, M>::needs_stabilising_form(const Problem& p, con
 
 template <int N, int M>
 bool ClosedFormRiccatiSolver<N, M>::prepare_stabilising_form(const Problem& p, const MatN& S, Result& result) {
-  exponent_ = p.A;
-  multiply_subtract(exponent_, S, K_plus_);  // Acl+ = A - S K_ss^+
-  LyapunovReport lyap = lyapunov_.factorize(exponent_);
+  stable_exponent_ = p.A;
+  multiply_subtract(stable_exponent_, S, K_plus_);  // Acl+ = A - S K_ss^+
+  LyapunovReport lyap = lyapunov_.factorize(stable_exponent_);
   if (lyap.ok()) {
     G_.resize(S.rows(), S.cols());
     lyap = lyapunov_.solve_factored(S, G_);  // Acl+ G + G Acl+^T + S = 0
@@ -200,7 +208,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare_stabilising_form(const Problem& p, c
   work_ = 0.5 * (G_ + G_.transpose());
   G_ = work_;
   g_norm_ = G_.norm();
-  acl_norm_ = exponent_.norm();
+  acl_norm_ = stable_exponent_.norm();
   X0_ = p.F - K_plus_;
   terminal_is_root_ = false;
   const double root_cancellation = hardness_.root_cancellation;
@@ -214,7 +222,7 @@ bool ClosedFormRiccatiSolver<N, M>::prepare_stabilising_form(const Problem& p, c
 template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result& result) {
   // M = exp(Acl+ tau) decays; W = G - M G M^T
-  const ExponentialReport ex = matrix_exponential<N>(exponent_, tau, exp_);
+  const ExponentialReport ex = matrix_exponential<N>(stable_exponent_, tau, exp_);
   result.diagnostics.exponential_norm = ex.norm;
   if (!ex.ok()) {
     result.status = to_riccati_status(ex.status);
@@ -332,6 +340,39 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
         "closed-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
         " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) +
         " s (||exp(-Acl tau)||_F = " + format_number(ex.norm) + ", ||P^-1||_F = " + format_number(pinv_norm) + ")";
+  } else if (root_ == RootSign::Stabilizing && kUnitRoundoff * ex.norm * ex.norm > options_.max_error_estimate) {
+    cross_check_growing_form(tau, ex.norm, result);
+  }
+}
+
+// Eq. (21) for the positive root adds E (of size ||E||) to M D M^T, whose
+// rounding is u ||M||^2 ||D||: once u ||M||^2 exceeds the tolerated error,
+// the slow modes' part of P can be lost to it, and P^-1 with it, without a
+// trace in the first-order model, which is evaluated at the computed P^-1
+// (a fast unstable 8 x 8 open loop at tau = 0.1 s: K returned equal to
+// K_ss^+, error 4e-6, estimate 4e-12; perturbing the data loses the same
+// part). The same K from decaying exponentials only (the stabilising form,
+// with Acl stable, G = -E and X0 = F - K_ss) loses nothing; their difference
+// joins the estimate (it is Eq. 21's error wherever the other form is right).
+template <int N, int M>
+void ClosedFormRiccatiSolver<N, M>::cross_check_growing_form(double tau, double exponential_norm, Result& result) {
+  cross_check_.status = RiccatiStatus::Success;
+  evaluate_stabilising_form(tau, cross_check_);
+  // Its K, not its estimate: that model is pessimistic here (||X0|| ||G||
+  // large: 2.0 for the 8 x 8 case above, whose stabilising-form K is right
+  // to 1e-12). A K it could not form (singular I + X0 W, overflow) gives no
+  // second opinion, and the first-order estimate stands.
+  if (cross_check_.status != RiccatiStatus::Success && cross_check_.status != RiccatiStatus::InaccurateResult) return;
+  if (!cross_check_.K.allFinite()) return;
+  const double difference =
+      (result.K - cross_check_.K).norm() / std::max(cross_check_.K.norm(), std::numeric_limits<double>::min());
+  result.diagnostics.error_estimate = std::max(result.diagnostics.error_estimate, difference);
+  if (!(difference <= options_.max_error_estimate)) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message =
+        "Eq. (21) with the growing exp(-Acl tau) (||.||_F = " + format_number(exponential_norm) +
+        ") differs from the same K in decaying exponentials by ||dK||/||K|| = " + format_number(difference) +
+        " at tau = " + format_number(tau) + " s (exceeds " + format_number(options_.max_error_estimate) + ")";
   }
 }
 

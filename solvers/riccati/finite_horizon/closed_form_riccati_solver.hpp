@@ -30,6 +30,10 @@
 // ExponentialOverflow, or InaccurateResult once its rounding-error estimate
 //   err(K)/||K|| ~ n u (||E|| + ||e^{-Acl tau}||^2 ||Pf - E||) ||P^-1||^2 / ||K||
 // (first-order perturbation of the inverse) exceeds options.max_error_estimate.
+// Once u ||e^{-Acl tau}||^2 exceeds it as well, that model, evaluated at the
+// computed P^-1, can miss the slow modes lost in the rounding of P; the answer
+// is then checked against the same K written in decaying exponentials (the
+// stabilising form below, with G = -E), and the difference joins the estimate.
 // diagnostics.relative_residual is the CARE residual of K_ss: with the
 // analytic dK/dtau of Eq. (21) the DRE residual reduces to exactly that.
 // F = K_ss (to the accuracy of K_ss) gives K = F for every horizon; another
@@ -114,6 +118,9 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   bool needs_stabilising_form(const Problem& problem, const MatN& S);
   bool prepare_stabilising_form(const Problem& problem, const MatN& S, Result& result);
   void evaluate_stabilising_form(double horizon_s, Result& result);
+  /// Positive root, u ||exp(-Acl tau)||^2 > max_error_estimate: the answer
+  /// against the stabilising form (see the .cpp); InaccurateResult if they differ.
+  void cross_check_growing_form(double horizon_s, double exponential_norm, Result& result);
 
   RootSign root_;
   RiccatiSolverOptions options_;
@@ -128,10 +135,11 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   // D = Pf - E, Schur vectors V of Acl when schur_coordinates_ (S in coupling_)
   MatN K_ss_, exponent_, E_, D_, V_, work_, work2_, exp_, P_;
   bool schur_coordinates_ = false;
-  // The stabilising form (negative root, cancellation): K_ss^+, the Gramian G
-  // of Acl+, X0 = F - K_ss^+ (exponent_ holds Acl+)
+  // The stabilising form (negative root, cancellation; positive root, the
+  // cross-check): K_ss^+, Acl+ = A - S K_ss^+, its Gramian G, X0 = F - K_ss^+
   bool stabilising_form_ = false;
-  MatN K_plus_, G_, X0_;
+  MatN K_plus_, stable_exponent_, G_, X0_;
+  Result cross_check_;
   CareSolver care_;
   double g_norm_ = 0.0, acl_norm_ = 0.0;
   double e_norm_ = 0.0, d_norm_ = 0.0;

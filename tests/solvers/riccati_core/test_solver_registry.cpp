@@ -90,6 +90,13 @@ TEST(SolverOptions, DeclaredKeysAreSetAndOthersRefusedNamingTheValidOnes) {
   rc::apply_solver_options(o, {{"care_method", "schur"}, {"warm_start", "off"}}, {"lyapunov-negative"});
   EXPECT_EQ(o.care_method, rc::CareMethod::Schur);
   EXPECT_EQ(o.warm_start, rc::WarmStart::Off);
+  for (const char* solver : {"lyapunov-negative", "lyapunov-positive", "backward-rk4", "backward-cvode",
+                             "state-transition", "state-transition-stepped"}) {
+    rc::apply_solver_options(o, {{"verification", "always"}}, {solver});
+    EXPECT_EQ(o.verification, rc::Verification::Always) << solver;
+    rc::apply_solver_options(o, {{"verification", "off"}}, {solver});
+    EXPECT_EQ(o.verification, rc::Verification::Off) << solver;
+  }
   rc::apply_solver_options(o, {{"wrong_size", "yes"}}, {"test-delegating"});
   EXPECT_EQ(o.extra.at("wrong_size"), "yes");
   try {
@@ -98,13 +105,14 @@ TEST(SolverOptions, DeclaredKeysAreSetAndOthersRefusedNamingTheValidOnes) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
                  "solver option max_step_s=1e-3: riccati solver \"lyapunov-negative\" has no option \"max_step_s\"; "
-                 "its options: care_method, imaginary_axis_tolerance, max_error_estimate, warm_start");
+                 "its options: care_method, imaginary_axis_tolerance, max_error_estimate, verification, warm_start");
   }
   for (const auto& [key, value] : std::vector<rc::SolverOptionSetting>{{"max_step_s", "-1"},
                                                                        {"max_step_s", "nan"},
                                                                        {"max_step_s", "1e-3x"},
                                                                        {"max_integration_steps", "1.5"},
-                                                                       {"care_method", "qz"}})
+                                                                       {"care_method", "qz"},
+                                                                       {"verification", "sometimes"}})
     EXPECT_THROW(rc::set_solver_option(o, key, value), std::invalid_argument) << key << "=" << value;
   EXPECT_EQ(rc::parse_solver_option("max_step_s=1e-3"), (rc::SolverOptionSetting{"max_step_s", "1e-3"}));
   EXPECT_THROW((void)rc::parse_solver_option("max_step_s"), std::invalid_argument);
