@@ -53,19 +53,21 @@ class StressFamily : public ::testing::Test {
 };
 std::vector<StressPoint>* StressFamily::points_ = nullptr;
 
-TEST_F(StressFamily, EveryPointHasAReference) {
-  for (const StressPoint& p : *points_) EXPECT_NE(p.verdict, "no-reference") << p.problem << " tau " << p.horizon_s;
+// One test, not three: ctest runs every test in its own process, and each
+// would recompute the whole study in SetUpTestSuite (~30 s each under load).
+void expect_every_point_has_a_reference(const std::vector<StressPoint>& points) {
+  for (const StressPoint& p : points) EXPECT_NE(p.verdict, "no-reference") << p.problem << " tau " << p.horizon_s;
 }
 
-TEST_F(StressFamily, NoSolverLies) {
-  for (const StressPoint& p : *points_)
+void expect_no_solver_lies(const std::vector<StressPoint>& points) {
+  for (const StressPoint& p : points)
     EXPECT_NE(p.verdict, "lie") << p.solver << " on " << p.problem << " at tau = " << p.horizon_s << ": error "
                                 << p.relative_error << ", estimate " << p.error_estimate;
 }
 
-TEST_F(StressFamily, EstimatesBoundTheError) {
+void expect_estimates_bound_the_error(const std::vector<StressPoint>& points) {
   std::map<std::string, std::pair<int, int>> within_ten;  // solver -> (successes, within 10x)
-  for (const StressPoint& p : *points_) {
+  for (const StressPoint& p : points) {
     const double ratio = p.ratio();
     if (std::isnan(ratio)) continue;
     // The bound: never more than 100 x the estimate.
@@ -81,6 +83,12 @@ TEST_F(StressFamily, EstimatesBoundTheError) {
   for (const auto& [solver, counts] : within_ten)
     // ... and within 10 x on at least 99 % of the successes.
     EXPECT_GE(counts.second, 0.99 * counts.first) << solver;
+}
+
+TEST_F(StressFamily, EveryPointHasAReferenceNoLiesAndEstimatesBoundTheError) {
+  expect_every_point_has_a_reference(*points_);
+  expect_no_solver_lies(*points_);
+  expect_estimates_bound_the_error(*points_);
 }
 
 // Found by the full family (4 problems per class and more; the CI subset
