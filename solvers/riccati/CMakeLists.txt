@@ -16,6 +16,7 @@ target_sources(qsddre_solvers PRIVATE
   finite_horizon/kernel_status.cpp
   finite_horizon/reference_solution.cpp
   finite_horizon/riccati_ode.cpp
+  finite_horizon/riccati_status.cpp
   finite_horizon/state_transition_solver.cpp
   finite_horizon/steady_state_riccati_solver.cpp
   solver_options.cpp

@@ -24,6 +24,7 @@
 #include <string_view>
 
 #include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_status.hpp"
 
 namespace qsddre::riccati {
 
@@ -36,32 +37,6 @@ struct RiccatiProblem {
   Eigen::Matrix<double, N, N> F;  ///< terminal weight K(tf), symmetric positive semidefinite
 };
 
-enum class RiccatiStatus {
-  Success,
-  NonFiniteInput,     ///< NaN/Inf in A, B, Q, R, F or the horizon
-  DimensionMismatch,  ///< shapes of A, B, Q, R, F disagree
-  RNotPositiveDefinite,
-  QNotSymmetricPsd,
-  FNotSymmetricPsd,
-  NegativeHorizon,
-  HamiltonianImaginaryAxis,    ///< eigenvalue of the Hamiltonian within tolerance of the imaginary axis
-  NoStabilizingSolution,       ///< CARE root does not exist / basis U11 singular
-  SingularTerminalDifference,  ///< F - K_ss singular (closed form)
-  ExponentialOverflow,         ///< exp(.) overflowed or grew past what double can resolve
-  NotConverged,                ///< iteration (Newton) or integrator did not converge
-  IntegratorFailure,           ///< backward integration failed (message carries the integrator's)
-  LossOfSymmetry,              ///< result not symmetric to tolerance
-  LossOfDefiniteness,          ///< result not positive semidefinite to tolerance
-  InaccurateResult,            ///< own accuracy signal (residual, error estimate) too large
-  SingularLyapunovOperator,    ///< A X + X A^T + C = 0 has no unique solution (lambda_i + lambda_j ~ 0)
-  NonFiniteIntermediate,       ///< a matrix formed from finite input (S = B R^-1 B^T, the Hamiltonian, Acl) overflowed
-};
-
-[[nodiscard]] std::string_view to_string(RiccatiStatus status);
-
-/// Statuses that describe the input (shapes, NaN/Inf, R, Q, F, the horizon)
-/// rather than the numerics: callers report them as bad input.
-[[nodiscard]] bool is_input_status(RiccatiStatus status);
 
 /// What a solver computed about its own answer (NaN = not applicable).
 struct RiccatiDiagnostics {

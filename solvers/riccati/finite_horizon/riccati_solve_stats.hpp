@@ -10,13 +10,9 @@
 #include <limits>
 #include <numeric>
 
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_status.hpp"
 
 namespace qsddre::riccati {
-
-/// Number of RiccatiStatus values (NonFiniteIntermediate is the last one;
-/// test_kernel_status checks every index below has a name and this one none).
-inline constexpr std::size_t kRiccatiStatusCount = static_cast<std::size_t>(RiccatiStatus::NonFiniteIntermediate) + 1;
 
 struct RiccatiStatusCounts {
   std::array<long, kRiccatiStatusCount> by_status{};
@@ -36,9 +32,10 @@ struct RiccatiSolveStats {
   double min_failed_horizon_s = std::numeric_limits<double>::infinity();  ///< +inf: no failure
   double max_failed_horizon_s = -std::numeric_limits<double>::infinity();
 
-  /// Records one solve at horizon_s; returns whether its K may be used.
-  template <int N>
-  bool record(const RiccatiResult<N>& result, double horizon_s) {
+  /// Records one solve (a RiccatiResult) at horizon_s; returns whether its K
+  /// may be used.
+  template <class Result>
+  bool record(const Result& result, double horizon_s) {
     statuses.add(result.status);
     if (result.diagnostics.warm_started) ++warm_starts;
     if (result.diagnostics.fell_back) ++fallbacks;
