@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       scenario.log_rate_hz = scenario.control_rate_hz;
       // backward-rk4 at 1 ms steps (its default is 0.1 ms): its own
       // step-doubling estimate still vouches for every K it returns.
-      scenario.controller.sddre.solver_options.max_step_s = 1e-3;
+      scenario.controller.sddre.solver_options.backward.max_step_s = 1e-3;
       qsddre::riccati::apply_solver_option_texts(scenario.controller.sddre.solver_options, solver_option_texts,
                                                  options.solvers);
       if (quick) {

@@ -62,11 +62,11 @@ BreakdownPrediction predicted_breakdown(const std::string& solver, const riccati
   if (solver == "lyapunov-negative") return {kInfinity, "none"};
   if (solver == "state-transition-stepped") {
     // dt = 1 / a_max unless set; more than max_subintervals is NotConverged.
-    const double dt_s = options.subinterval_s > 0.0 ? options.subinterval_s : 1.0 / rates.fastest_per_s;
-    return {static_cast<double>(options.max_subintervals) * dt_s, "subinterval-limit"};
+    const double dt_s = options.stepped.subinterval_s > 0.0 ? options.stepped.subinterval_s : 1.0 / rates.fastest_per_s;
+    return {static_cast<double>(options.stepped.max_subintervals) * dt_s, "subinterval-limit"};
   }
   if (solver == "backward-rk4") {
-    const double z = 2.0 * rates.fastest_per_s * options.max_step_s;  // |h lambda| of the fastest DRE mode
+    const double z = 2.0 * rates.fastest_per_s * options.backward.max_step_s;  // |h lambda| of the fastest DRE mode
     if (z > kRk4RealStabilityLimit) return {0.0, "rk4-stability"};
     // Truncation: |R(-z) - e^{-z}| ~ z^5 / 120 per step, accumulated over the
     // ~1/z steps in which the fastest mode decays: ~ z^4 / 120 relative.
@@ -74,7 +74,8 @@ BreakdownPrediction predicted_breakdown(const std::string& solver, const riccati
     // The answer is integrated in two halves, each limited to
     // max_integration_steps (backward_integration_solver.cpp; the step-doubling
     // comparison run takes the same number of steps of 2h).
-    return {2.0 * static_cast<double>(options.max_integration_steps) * options.max_step_s, "work-limit"};
+    return {2.0 * static_cast<double>(options.backward.max_integration_steps) * options.backward.max_step_s,
+            "work-limit"};
   }
   return {std::numeric_limits<double>::quiet_NaN(), "n/a"};
 }

@@ -27,7 +27,7 @@
 //   mixes modes.)
 // lyapunov-negative: decaying exponentials, no breakdown (+inf).
 // state-transition-stepped: bounded per sub-interval (dt = 1 / a_max), so
-//   no rounding breakdown; it refuses more than options.max_subintervals
+//   no rounding breakdown; it refuses more than options.stepped.max_subintervals
 //   sub-intervals (state_transition_solver.hpp): tau = max_subintervals dt.
 // backward-rk4: fixed step h = max_step_s, z = 2 a_max h (the DRE linearised
 //   at K_ss^+ has eigenvalues lambda_i(Acl) + lambda_j(Acl)): unstable from

@@ -190,7 +190,7 @@ std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vect
       double previous = std::nan("");
       for (double h : steps) {
         riccati::RiccatiSolverOptions options;
-        options.max_step_s = h;
+        options.backward.max_step_s = h;
         auto row = run("backward-rk4", h, options);
         if (previous > kRoundOffFloor && row.relative_error > kRoundOffFloor)
           row.observed_order = std::log2(previous / row.relative_error);
@@ -199,8 +199,8 @@ std::vector<RiccatiIntegrationRow> run_riccati_integration_study(const std::vect
       }
       for (double rtol : rtols) {
         riccati::RiccatiSolverOptions options;
-        options.relative_tolerance = rtol;
-        options.absolute_tolerance = rtol * 1e-2;
+        options.backward.relative_tolerance = rtol;
+        options.backward.absolute_tolerance = rtol * 1e-2;
         rows.push_back(run("backward-cvode", rtol, options));
       }
     }

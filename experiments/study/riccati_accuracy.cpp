@@ -45,7 +45,7 @@ std::vector<StudyProblem> accuracy_problem_set(bool quick) {
 
 riccati::RiccatiSolverOptions study_solver_options() {
   riccati::RiccatiSolverOptions options;
-  options.max_integration_steps = 200'000;
+  options.backward.max_integration_steps = 200'000;
   return options;
 }
 

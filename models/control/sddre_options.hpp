@@ -9,7 +9,7 @@
 #include <string>
 
 #include "models/quadrotor/sdc_factorisation.hpp"
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solver_options.hpp"
 
 namespace qsddre::control {
 

@@ -65,15 +65,17 @@ const std::map<std::string, Setter>& setters() {
        [](O& o, const py::handle& v, const std::string& k) { o.imaginary_axis_tolerance = number(v, k); }},
       {"max_error_estimate",
        [](O& o, const py::handle& v, const std::string& k) { o.max_error_estimate = number(v, k); }},
-      {"max_step_s", [](O& o, const py::handle& v, const std::string& k) { o.max_step_s = number(v, k); }},
+      {"max_step_s", [](O& o, const py::handle& v, const std::string& k) { o.backward.max_step_s = number(v, k); }},
       {"max_integration_steps",
-       [](O& o, const py::handle& v, const std::string& k) { o.max_integration_steps = integer(v, k); }},
+       [](O& o, const py::handle& v, const std::string& k) { o.backward.max_integration_steps = integer(v, k); }},
       {"relative_tolerance",
-       [](O& o, const py::handle& v, const std::string& k) { o.relative_tolerance = number(v, k); }},
+       [](O& o, const py::handle& v, const std::string& k) { o.backward.relative_tolerance = number(v, k); }},
       {"absolute_tolerance",
-       [](O& o, const py::handle& v, const std::string& k) { o.absolute_tolerance = number(v, k); }},
-      {"subinterval_s", [](O& o, const py::handle& v, const std::string& k) { o.subinterval_s = number(v, k); }},
-      {"max_subintervals", [](O& o, const py::handle& v, const std::string& k) { o.max_subintervals = integer(v, k); }},
+       [](O& o, const py::handle& v, const std::string& k) { o.backward.absolute_tolerance = number(v, k); }},
+      {"subinterval_s",
+       [](O& o, const py::handle& v, const std::string& k) { o.stepped.subinterval_s = number(v, k); }},
+      {"max_subintervals",
+       [](O& o, const py::handle& v, const std::string& k) { o.stepped.max_subintervals = integer(v, k); }},
   };
   return table;
 }

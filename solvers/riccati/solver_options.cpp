@@ -67,17 +67,17 @@ void set_solver_option(RiccatiSolverOptions& o, std::string_view key, std::strin
   } else if (key == "max_error_estimate") {
     o.max_error_estimate = number(key, value, 0.0, true);
   } else if (key == "max_step_s") {
-    o.max_step_s = number(key, value, 0.0, true);
+    o.backward.max_step_s = number(key, value, 0.0, true);
   } else if (key == "max_integration_steps") {
-    o.max_integration_steps = count(key, value);
+    o.backward.max_integration_steps = count(key, value);
   } else if (key == "relative_tolerance") {
-    o.relative_tolerance = number(key, value, 0.0, true);
+    o.backward.relative_tolerance = number(key, value, 0.0, true);
   } else if (key == "absolute_tolerance") {
-    o.absolute_tolerance = number(key, value, 0.0, true);
+    o.backward.absolute_tolerance = number(key, value, 0.0, true);
   } else if (key == "subinterval_s") {
-    o.subinterval_s = number(key, value, 0.0, false);  // 0 = chosen from the spectrum
+    o.stepped.subinterval_s = number(key, value, 0.0, false);  // 0 = chosen from the spectrum
   } else if (key == "max_subintervals") {
-    o.max_subintervals = count(key, value);
+    o.stepped.max_subintervals = count(key, value);
   } else {
     o.extra[std::string(key)] = std::string(value);
   }

@@ -3,13 +3,14 @@
 // scenario's "solver_options" object, validated against what the chosen
 // solvers declare (RiccatiSolverRegistry::declare_options).
 //
-// KEY is a field of RiccatiSolverOptions (finite_horizon_riccati_solver.hpp:
+// KEY is a field of RiccatiSolverOptions (riccati_solver_options.hpp:
 // care_method = sign-function | schur | newton, warm_start = on | off,
 // verification = auto | always | off, or a
-// number: imaginary_axis_tolerance, max_error_estimate, max_step_s,
-// max_integration_steps, relative_tolerance, absolute_tolerance,
-// subinterval_s, max_subintervals) or an outside solver's own key, stored as
-// text in options.extra.
+// number: imaginary_axis_tolerance, max_error_estimate; of its backward group
+// max_step_s, max_integration_steps, relative_tolerance, absolute_tolerance;
+// of its stepped group subinterval_s, max_subintervals: a grouped field's KEY
+// is its own name) or an outside solver's own key, stored as text in
+// options.extra.
 
 #include <stdexcept>
 #include <string>
@@ -17,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solver_options.hpp"
 
 namespace qsddre::riccati {
 

@@ -108,7 +108,7 @@ TEST(CampaignSolverOptions, ReachTheFlownSolversAndTheResolvedCampaign) {
   EXPECT_THROW((void)load_campaign(builtin_campaign_directory() / "standard.json", overrides), InputError);
   overrides.controllers = {"sddre/backward-rk4"};
   const Campaign rk4 = load_campaign(builtin_campaign_directory() / "standard.json", overrides);
-  EXPECT_EQ(rk4.scenario.controller.sddre.solver_options.max_step_s, 1e-3);
+  EXPECT_EQ(rk4.scenario.controller.sddre.solver_options.backward.max_step_s, 1e-3);
 }
 
 TEST(CampaignRun, SameCaseSameRecordAndTheLineRoundTrips) {

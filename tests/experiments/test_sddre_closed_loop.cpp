@@ -30,7 +30,7 @@ qe::Scenario small_regulation() {
   s.final_time_s = s.controller.sddre.final_time_s = 5.0;
   s.control_rate_hz = 50.0;
   s.log_rate_hz = 50.0;
-  s.controller.sddre.solver_options.max_step_s = 1e-3;
+  s.controller.sddre.solver_options.backward.max_step_s = 1e-3;
   return s;
 }
 

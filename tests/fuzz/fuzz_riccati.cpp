@@ -92,9 +92,9 @@ riccati::RiccatiSolverOptions fuzz_options() {
   // IntegratorFailure past 200 steps, and backward-rk4 steps up to 50 ms, so
   // horizons up to ~10 s are integrated; state-transition-stepped stops with
   // NotConverged past 2000 sub-intervals (1e7 by default: ~30 s under ASan).
-  o.max_integration_steps = 200;
-  o.max_step_s = 5e-2;
-  o.max_subintervals = 2000;
+  o.backward.max_integration_steps = 200;
+  o.backward.max_step_s = 5e-2;
+  o.stepped.max_subintervals = 2000;
   return o;
 }
 

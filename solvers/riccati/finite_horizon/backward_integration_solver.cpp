@@ -12,12 +12,12 @@ namespace {
 ode::IntegratorOptions preset(BackwardIntegrator kind, const RiccatiSolverOptions& o) {
   ode::IntegratorOptions io;
   if (kind == BackwardIntegrator::Rk4) {
-    io.max_step_s = o.max_step_s;
+    io.max_step_s = o.backward.max_step_s;
   } else {
     io.max_step_s = 0.0;  // CVODE chooses its steps
     io.cvode_method = ode::CvodeMethod::Bdf;
-    io.relative_tolerance = o.relative_tolerance;
-    io.absolute_tolerance = o.absolute_tolerance;
+    io.relative_tolerance = o.backward.relative_tolerance;
+    io.absolute_tolerance = o.backward.absolute_tolerance;
   }
   return io;
 }
@@ -37,7 +37,7 @@ BackwardIntegrationSolver<N, M>::BackwardIntegrationSolver(std::string name, con
                                                            ode::IntegratorOptions integrator_options,
                                                            const RiccatiSolverOptions& options)
     : name_(std::move(name)), options_(options), integrator_options_(integrator_options) {
-  integrator_options_.max_steps = options.max_integration_steps;  // beyond it TooMuchWork (IntegratorFailure)
+  integrator_options_.max_steps = options.backward.max_integration_steps;  // beyond it TooMuchWork (IntegratorFailure)
   answer_integrator_ = ode::integrator_registry().create(integrator, integrator_options_);
   comparison_integrator_ = ode::integrator_registry().create(integrator, loosened(integrator_options_));
   order_ = answer_integrator_->order();

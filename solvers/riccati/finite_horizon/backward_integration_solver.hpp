@@ -43,8 +43,8 @@
 
 namespace qsddre::riccati {
 
-/// The two built-in presets: rk4 with steps <= options.max_step_s, CVODE BDF
-/// with options.relative_tolerance / absolute_tolerance.
+/// The two built-in presets: rk4 with steps <= options.backward.max_step_s, CVODE BDF
+/// with options.backward.relative_tolerance / absolute_tolerance.
 enum class BackwardIntegrator { Rk4, Cvode };
 
 template <int N, int M>
@@ -56,7 +56,7 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   using MatN = Eigen::Matrix<double, N, N>;
 
   /// Integrates with the registered integrator `integrator` made with
-  /// `integrator_options` (max_steps is options.max_integration_steps); the
+  /// `integrator_options` (max_steps is options.backward.max_integration_steps); the
   /// comparison run uses 2 max_step_s and 10 x its tolerances. Reports
   /// itself as `name`. Throws UnknownNameError for an unknown integrator.
   BackwardIntegrationSolver(std::string name, const std::string& integrator, ode::IntegratorOptions integrator_options,

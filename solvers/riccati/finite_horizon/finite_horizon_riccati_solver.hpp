@@ -18,12 +18,11 @@
 
 #include <Eigen/Core>
 #include <limits>
-#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
 
-#include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/finite_horizon/riccati_solver_options.hpp"
 #include "solvers/riccati/finite_horizon/riccati_status.hpp"
 
 namespace qsddre::riccati {
@@ -36,7 +35,6 @@ struct RiccatiProblem {
   Eigen::Matrix<double, M, M> R;  ///< input weight, symmetric positive definite
   Eigen::Matrix<double, N, N> F;  ///< terminal weight K(tf), symmetric positive semidefinite
 };
-
 
 /// What a solver computed about its own answer (NaN = not applicable).
 struct RiccatiDiagnostics {
@@ -67,46 +65,6 @@ struct RiccatiCounters {
   long failures = 0;
   long warm_starts = 0;
   long fallbacks = 0;
-};
-
-/// The perturbation check of solve() (see FiniteHorizonRiccatiSolver::solve):
-/// Auto: when the solver asks for it (every answer of the state-transition
-/// solvers; the closed forms' answers on problems their indicators flag as
-/// hard); Always: every successful answer; Off: the solver's own estimate only
-/// (it can then be far below the actual error on hard problems).
-enum class Verification { Auto, Always, Off };
-
-/// Options shared by every registered solver; each uses what applies to it.
-struct RiccatiSolverOptions {
-  CareMethod care_method = CareMethod::SignFunction;
-  WarmStart warm_start = WarmStart::On;
-  /// relative to ||H||_F; 100 eps = at working precision (see CareOptions)
-  double imaginary_axis_tolerance = 100.0 * std::numeric_limits<double>::epsilon();
-  /// Closed-form solvers: a first-order rounding-error estimate of K (relative,
-  /// diagnostics.error_estimate) above this is InaccurateResult, not success.
-  double max_error_estimate = 1e-8;
-  Verification verification = Verification::Auto;
-  // backward-* solvers
-  /// backward-rk4: maximum step in tau. 1e-4 s: at 1e-3 s RK4 is ~1e-7
-  /// accurate on the orientation subsystem (rates ~17 /s) and says so.
-  double max_step_s = 1e-4;
-  /// backward-*: work limit per solve (integrator steps); past it the solver
-  /// reports IntegratorFailure (too much work) instead of running on.
-  long max_integration_steps = 10'000'000;
-  /// backward-cvode rtol/atol. CVODE's global error is ~10-30x rtol; 1e-11
-  /// keeps its own error estimate below max_error_estimate on the quadrotor.
-  double relative_tolerance = 1e-11;
-  double absolute_tolerance = 1e-13;
-  // state-transition-stepped
-  double subinterval_s = 0.0;  ///< 0 = chosen from the Hamiltonian's spectrum
-  /// state-transition-stepped: work limit per solve (sub-intervals, each a
-  /// 2n x 2n product and an n x n LU); a horizon that needs more is
-  /// NotConverged (too much work) instead of running on.
-  long max_subintervals = 10'000'000;
-  /// Options a solver declared beyond the fields above (an outside solver's
-  /// own), key -> value text as given (--solver-option KEY=VALUE, a
-  /// scenario's solver_options); see solver_options.hpp.
-  std::map<std::string, std::string, std::less<>> extra;
 };
 
 template <int N, int M>

@@ -81,7 +81,7 @@ void StateTransitionSolver<N, M>::resize(Eigen::Index n) {
 template <int N, int M>
 long StateTransitionSolver<N, M>::subinterval_count(double horizon_s, Result& result) {
   if (variant_ == DavisonMaki::OneShot) return 1;
-  double max_subinterval_s = options_.subinterval_s;
+  double max_subinterval_s = options_.stepped.subinterval_s;
   if (!(max_subinterval_s > 0.0)) {
     // Every mode of exp(Hf dt) grows by at most e: dt <= 1 / max |Re lambda(Hf)|.
     eigen_.compute(Hf_, /*computeEigenvectors=*/false);
@@ -94,10 +94,10 @@ long StateTransitionSolver<N, M>::subinterval_count(double horizon_s, Result& re
     max_subinterval_s = abscissa > 0.0 ? 1.0 / abscissa : horizon_s;
   }
   const double count = std::ceil(horizon_s / max_subinterval_s);
-  if (!(count <= static_cast<double>(options_.max_subintervals))) {
+  if (!(count <= static_cast<double>(options_.stepped.max_subintervals))) {
     std::ostringstream os;
     os << name() << ": horizon_s = " << horizon_s << " needs " << count << " sub-intervals of at most "
-       << max_subinterval_s << " s, more than max_subintervals = " << options_.max_subintervals;
+       << max_subinterval_s << " s, more than max_subintervals = " << options_.stepped.max_subintervals;
     result.status = RiccatiStatus::NotConverged;
     result.message = os.str();
     return 0;

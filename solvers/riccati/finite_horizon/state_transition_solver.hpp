@@ -28,13 +28,13 @@
 // Stepped (modified Davison–Maki): the horizon is split into n equal
 // sub-intervals dt, and each restarts from [X; Y] = [I; K]: K <- (Phi21 +
 // Phi22 K)(Phi11 + Phi12 K)^-1 with Phi = exp(Hf dt) computed once per call.
-// dt = horizon / ceil(horizon / dt_max), dt_max = options.subinterval_s if
+// dt = horizon / ceil(horizon / dt_max), dt_max = options.stepped.subinterval_s if
 // > 0, else 1 / alpha (every mode grows by at most e per sub-interval; alpha
 // from the eigenvalues of Hf). The per-step estimates add up. Once K stops
 // changing (relative change <= max(8 u, 2 x the step's asymmetry), i.e.
 // within that step's rounding) the remaining sub-intervals would reproduce
 // it, so they are skipped. A horizon needing more than
-// options.max_subintervals sub-intervals is NotConverged (a work limit, like
+// options.stepped.max_subintervals sub-intervals is NotConverged (a work limit, like
 // backward-*'s max_integration_steps), before any stepping.
 //
 // For the fixed 6 x 3 size every workspace (12 x 12 Hamiltonian and its

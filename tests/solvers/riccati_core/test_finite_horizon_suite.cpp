@@ -114,7 +114,7 @@ TEST_P(EverySolver, TerminalConditionSymmetryDefiniteness) {
   // accuracy tests ask) lets every tolerance-driven solver succeed. The closed
   // forms ignore the option.
   rc::RiccatiSolverOptions tight;
-  tight.relative_tolerance = 1e-12;
+  tight.backward.relative_tolerance = 1e-12;
   auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name(), tight);
   for (const auto& p : {qsddre::testing::to_dynamic(qsddre::testing::translation_problem()),
                         qsddre::testing::to_dynamic(qsddre::testing::orientation_hover())}) {
@@ -183,9 +183,9 @@ TEST_P(EverySolver, ScalarAnalyticSolution) {
   // tolerance-driven solvers: ask them for it (rtol 1e-14 and a 1e-4 s
   // maximum step; the closed forms ignore these options).
   rc::RiccatiSolverOptions accurate;
-  accurate.relative_tolerance = 1e-14;
-  accurate.absolute_tolerance = 1e-16;
-  accurate.max_step_s = 1e-4;
+  accurate.backward.relative_tolerance = 1e-14;
+  accurate.backward.absolute_tolerance = 1e-16;
+  accurate.backward.max_step_s = 1e-4;
   auto solver = rc::riccati_solver_registry().create<rc::DynamicRiccatiSolver>(name(), accurate);
   // Unstable, stable and neutral scalar plants; F above and below k+.
   for (auto [a, b, q, r, f] : {std::tuple{1.0, 1.0, 1.0, 1.0, 2.0}, std::tuple{-0.5, 2.0, 3.0, 0.5, 0.0},

@@ -85,8 +85,8 @@ TEST(SolverOptions, DeclaredKeysAreSetAndOthersRefusedNamingTheValidOnes) {
   register_once();
   rc::RiccatiSolverOptions o;
   rc::apply_solver_options(o, {{"max_step_s", "2e-4"}, {"max_integration_steps", "1000"}}, {"backward-rk4"});
-  EXPECT_EQ(o.max_step_s, 2e-4);
-  EXPECT_EQ(o.max_integration_steps, 1000);
+  EXPECT_EQ(o.backward.max_step_s, 2e-4);
+  EXPECT_EQ(o.backward.max_integration_steps, 1000);
   rc::apply_solver_options(o, {{"care_method", "schur"}, {"warm_start", "off"}}, {"lyapunov-negative"});
   EXPECT_EQ(o.care_method, rc::CareMethod::Schur);
   EXPECT_EQ(o.warm_start, rc::WarmStart::Off);

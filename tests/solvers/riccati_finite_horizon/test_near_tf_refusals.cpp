@@ -23,7 +23,7 @@ double relative_error(const Eigen::MatrixXd& K, const Eigen::MatrixXd& reference
 
 BackwardIntegrationSolver<Dyn, Dyn> rk4_with_step(double max_step_s) {
   RiccatiSolverOptions options;
-  options.max_step_s = max_step_s;
+  options.backward.max_step_s = max_step_s;
   return BackwardIntegrationSolver<Dyn, Dyn>(BackwardIntegrator::Rk4, options);
 }
 
@@ -53,7 +53,7 @@ TEST(NearTfRefusals, BackwardRk4AtOneMillisecondRefusesTheOrientationTransientRi
 
 TEST(NearTfRefusals, BackwardRk4AtTheDefaultStepAcceptsTheSameHorizons) {
   const auto p = testing::to_dynamic(testing::orientation_hover());
-  auto rk4 = rk4_with_step(RiccatiSolverOptions{}.max_step_s);  // 1e-4 s
+  auto rk4 = rk4_with_step(RiccatiSolverOptions{}.backward.max_step_s);  // 1e-4 s
   for (double tau : {0.01, 0.05, 0.1, 0.2}) {
     const auto r = rk4.solve(p, tau);
     ASSERT_TRUE(r.ok()) << "tau " << tau << ": " << r.message;

@@ -33,14 +33,14 @@ constexpr double kHorizons[] = {0.01, 0.1, 1.0, 10.0};
 
 RiccatiSolverOptions fine_rk4_options() {
   RiccatiSolverOptions o;
-  o.max_step_s = 1e-4;
+  o.backward.max_step_s = 1e-4;
   return o;
 }
 
 RiccatiSolverOptions tight_cvode_options() {
   RiccatiSolverOptions o;
-  o.relative_tolerance = 1e-12;
-  o.absolute_tolerance = 1e-14;
+  o.backward.relative_tolerance = 1e-12;
+  o.backward.absolute_tolerance = 1e-14;
   return o;
 }
 
@@ -137,7 +137,7 @@ TEST(QuadrotorAgreement, OneShotReportsBreakdownAtLongHorizonsSteppedStaysAccura
 
 TEST(QuadrotorAgreement, SteppedHonoursAGivenSubinterval) {
   RiccatiSolverOptions options;
-  options.subinterval_s = 0.05;
+  options.stepped.subinterval_s = 0.05;
   StateTransitionSolver<Dyn, Dyn> stepped(DavisonMaki::Stepped, options);
   const auto p = to_dynamic(testing::translation_problem());
   const auto r = stepped.solve(p, 1.0);
@@ -150,14 +150,14 @@ TEST(QuadrotorAgreement, SteppedRefusesMoreSubintervalsThanItsWorkLimit) {
   // 1 s in sub-intervals of 0.05 s needs 20 (the test above); a limit of 19
   // must refuse before stepping, naming the count and the limit.
   RiccatiSolverOptions options;
-  options.subinterval_s = 0.05;
-  options.max_subintervals = 19;
+  options.stepped.subinterval_s = 0.05;
+  options.stepped.max_subintervals = 19;
   StateTransitionSolver<Dyn, Dyn> stepped(DavisonMaki::Stepped, options);
   const auto r = stepped.solve(to_dynamic(testing::translation_problem()), 1.0);
   EXPECT_EQ(r.status, RiccatiStatus::NotConverged) << r.message;
   EXPECT_NE(r.message.find("needs 20 sub-intervals"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("max_subintervals = 19"), std::string::npos) << r.message;
-  options.max_subintervals = 20;  // exactly enough: solves
+  options.stepped.max_subintervals = 20;  // exactly enough: solves
   StateTransitionSolver<Dyn, Dyn> enough(DavisonMaki::Stepped, options);
   EXPECT_TRUE(enough.solve(to_dynamic(testing::translation_problem()), 1.0).ok());
 }
@@ -167,7 +167,7 @@ TEST(QuadrotorAgreement, BackwardRk4WithTooLongAStepSaysSo) {
   // RK4 is stable but far from 1e-8 accurate; the step-doubling estimate
   // must catch it.
   RiccatiSolverOptions options;
-  options.max_step_s = 0.05;
+  options.backward.max_step_s = 0.05;
   BackwardIntegrationSolver<Dyn, Dyn> rk4(BackwardIntegrator::Rk4, options);
   const auto r = rk4.solve(to_dynamic(testing::orientation_hover()), 1.0);
   EXPECT_TRUE(r.status == RiccatiStatus::InaccurateResult || r.status == RiccatiStatus::IntegratorFailure)

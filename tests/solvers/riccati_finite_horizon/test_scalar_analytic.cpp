@@ -62,7 +62,7 @@ TEST(ScalarAnalytic, BackwardRk4To1e12AtAFineStep) {
   // max_step_s = 1e-4 and rates s k <= 40 /s: (40 h)^4 / 120 ~ 2e-13 local
   // truncation per unit decay; rounding over <= 1e5 steps ~ sqrt(1e5) eps.
   RiccatiSolverOptions options;
-  options.max_step_s = 1e-4;
+  options.backward.max_step_s = 1e-4;
   BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Rk4, options);
   for (const auto& c : kScalarCases) {
     for (double tau : kScalarHorizons) {
@@ -136,7 +136,7 @@ TEST(ScalarAnalytic, BackwardRk4ErrorEstimateIsHonestAtACoarseStep) {
   // At max_step_s = 1e-3 RK4 is not 1e-12 accurate on the fast transient of
   // f = 20 (7.8e-10), but its step-doubling estimate says so.
   RiccatiSolverOptions options;
-  options.max_step_s = 1e-3;
+  options.backward.max_step_s = 1e-3;
   BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Rk4, options);
   for (const auto& c : kScalarCases) {
     for (double tau : kScalarHorizons) {
@@ -154,18 +154,19 @@ TEST(ScalarAnalytic, BackwardCvodeToItsTolerance) {
   // CVODE controls the local error to rtol |k| + atol per step, not the
   // global error (worst case: the sum over ~200-800 steps); on this
   // contractive flow it stays a small multiple, observed <= 15x: bound 30x.
-  // 1e-12 relative is out of reach; at the default rtol = 1e-10 the 1e-8
+  // 1e-12 relative is out of reach; at rtol = 1e-10 the 1e-8
   // acceptance of its own estimate is marginal (1.6e-8 on a = 0), so 1e-11.
   RiccatiSolverOptions options;
-  options.relative_tolerance = 1e-11;
-  options.absolute_tolerance = 1e-13;
+  options.backward.relative_tolerance = 1e-11;
+  options.backward.absolute_tolerance = 1e-13;
   BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Cvode, options);
   for (const auto& c : kScalarCases) {
     for (double tau : kScalarHorizons) {
       const auto r = solver.solve(c.problem(), tau);
       ASSERT_TRUE(r.ok()) << "tau " << tau << ": " << r.message;
       const double exact = c.exact(tau);
-      const double bound = 30.0 * (options.relative_tolerance * std::abs(exact) + options.absolute_tolerance);
+      const double bound =
+          30.0 * (options.backward.relative_tolerance * std::abs(exact) + options.backward.absolute_tolerance);
       EXPECT_NEAR(r.K(0, 0), exact, bound) << "a=" << c.a << " tau=" << tau;
       // Its own estimate (tight vs 10x loose) bounds the actual error.
       EXPECT_LE(relative_error(r.K(0, 0), exact), r.diagnostics.error_estimate + 1e-14)
@@ -179,8 +180,8 @@ TEST(ScalarAnalytic, BackwardCvodeErrorShrinksWithTheTolerance) {
   double previous = 1.0;
   for (double rtol : {1e-6, 1e-8, 1e-10}) {
     RiccatiSolverOptions options;
-    options.relative_tolerance = rtol;
-    options.absolute_tolerance = 1e-2 * rtol;
+    options.backward.relative_tolerance = rtol;
+    options.backward.absolute_tolerance = 1e-2 * rtol;
     options.max_error_estimate = 1e-3;
     BackwardIntegrationSolver<Dyn, Dyn> solver(BackwardIntegrator::Cvode, options);
     const auto r = solver.solve(c.problem(), 1.0);
