@@ -13,7 +13,4 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The former name, kept while other branches still throw it; use InputError.
-using ScenarioError = InputError;
-
 }  // namespace qsddre::experiments

@@ -12,7 +12,7 @@ closed loop and the accuracy study. See python/README.md.
 import os as _os
 
 from . import _qsddre, plant, riccati
-from ._errors import (ArrayError, RiccatiError, RiccatiInputError, ScenarioError, SolverFailure,
+from ._errors import (ArrayError, InputError, RiccatiError, RiccatiInputError, SolverFailure,
                       UnknownNameError)
 
 _experiments = _qsddre.experiments
@@ -28,7 +28,7 @@ def fly(scenario, controller="sddre", solver=None, translation_solver=None, orie
     """One closed-loop flight; returns a dict.
 
     scenario: a scenario file path or a dict with the same keys as the JSON
-    (validated by the library: ScenarioError names the offending key).
+    (validated by the library: InputError names the offending key).
     solver sets both subsystems' Riccati solver (translation_solver /
     orientation_solver one each); integrator overrides the scenario's.
     Result: status, message, metrics (position_error_mm, energy, ...),
@@ -49,4 +49,4 @@ def riccati_accuracy(solvers, quick=True):
 
 
 __all__ = ["riccati", "plant", "fly", "riccati_accuracy", "builtin_scenario", "RiccatiError", "RiccatiInputError",
-           "ScenarioError", "ArrayError", "UnknownNameError", "SolverFailure"]
+           "InputError", "ArrayError", "UnknownNameError", "SolverFailure"]

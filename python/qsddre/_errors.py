@@ -10,7 +10,7 @@ from . import _qsddre
 
 UnknownNameError = _qsddre.UnknownNameError  #: an unknown solver / controller / integrator name
 ArrayError = _qsddre.ArrayError  #: an array of the wrong dimension or dtype
-ScenarioError = _qsddre.ScenarioError  #: a scenario file or dict the parser rejects
+InputError = _qsddre.InputError  #: a scenario (file or dict) or other input the library rejects
 
 
 class RiccatiError(RuntimeError):

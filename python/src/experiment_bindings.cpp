@@ -1,7 +1,7 @@
 // qsddre._qsddre.experiments: a closed-loop flight of a scenario (file or the
 // same keys as a dict) and the Riccati accuracy study's table for chosen
 // solvers. Scenarios go through the library's parser and name checks, so a
-// bad one raises ScenarioError with the text the experiment binaries print.
+// bad one raises InputError with the text the experiment binaries print.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>

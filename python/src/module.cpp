@@ -14,7 +14,7 @@ PYBIND11_MODULE(_qsddre, m) {
   // Bad input raises ValueError subclasses carrying the library's message.
   py::register_exception<qsddre::UnknownNameError>(m, "UnknownNameError", PyExc_ValueError);
   py::register_exception<qsddre::python::ArrayConversionError>(m, "ArrayError", PyExc_ValueError);
-  py::register_exception<qsddre::experiments::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  py::register_exception<qsddre::experiments::InputError>(m, "InputError", PyExc_ValueError);
   auto riccati = m.def_submodule("riccati", "finite-horizon Riccati solvers and the CARE");
   qsddre::python::bind_riccati(riccati);
   auto plant = m.def_submodule("plant", "the two quadrotor plants, the SDC factorisations, quaternions");

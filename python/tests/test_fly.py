@@ -61,25 +61,25 @@ def test_bad_scenarios_raise_the_binaries_message(tmp_path):
     path.write_text(json.dumps(scenario))
     code, _, err = run_binary("regulation", "--out", tmp_path / "out", "--scenario", path)
     assert code == 2
-    with pytest.raises(qsddre.ScenarioError) as from_file:
+    with pytest.raises(qsddre.InputError) as from_file:
         qsddre.fly(path)
     assert str(from_file.value) in err
     assert "/tf_s" in str(from_file.value)
     assert not (tmp_path / "out").exists()
-    with pytest.raises(qsddre.ScenarioError) as from_dict:
+    with pytest.raises(qsddre.InputError) as from_dict:
         qsddre.fly(scenario)
     assert str(from_dict.value) == str(from_file.value).replace(str(path), "dict")
     del scenario["tf_s"]
-    with pytest.raises(qsddre.ScenarioError, match="tf_s"):
+    with pytest.raises(qsddre.InputError, match="tf_s"):
         qsddre.fly(scenario)
 
 
 def test_unknown_names_are_named():
-    with pytest.raises(qsddre.ScenarioError, match=r"/sddre/translation_solver: unknown .*valid choices"):
+    with pytest.raises(qsddre.InputError, match=r"/sddre/translation_solver: unknown .*valid choices"):
         qsddre.fly(quick_regulation(), solver="no-such-solver")
-    with pytest.raises(qsddre.ScenarioError, match=r"/integrator: unknown .*valid choices"):
+    with pytest.raises(qsddre.InputError, match=r"/integrator: unknown .*valid choices"):
         qsddre.fly(quick_regulation(), integrator="euler")
-    with pytest.raises(qsddre.ScenarioError, match=r"/controllers/0: unknown .*valid choices"):
+    with pytest.raises(qsddre.InputError, match=r"/controllers/0: unknown .*valid choices"):
         qsddre.fly(quick_regulation(), controller="lqr")
-    with pytest.raises(qsddre.ScenarioError, match="cannot be read"):
+    with pytest.raises(qsddre.InputError, match="cannot be read"):
         qsddre.fly("/nonexistent/scenario.json")
