@@ -32,7 +32,7 @@ void campaign_runs(benchmark::State& state, bool target_only, unsigned threads) 
   long runs = 0, successes = 0, failures = 0;
   const std::clock_t cpu_start = std::clock();  // process CPU time, all threads (Linux)
   for (auto _ : state) {
-    qe::RunJournal journal(journal_path, false);
+    qe::CampaignJournal journal(journal_path, false);
     const auto records = qe::execute_campaign(c, items, threads, journal, {});
     runs += static_cast<long>(records.size());
     for (const auto& r : records) successes += r.success, failures += r.solver_failures;

@@ -163,7 +163,7 @@ int run(const qe::Campaign& campaign, const Options& o, const std::vector<std::s
     }
     fs::create_directories(o.out_dir);
     qe::write_file_atomically(campaign_file, campaign.resolved_json);
-    qe::RunJournal journal(runs_file, o.resume);
+    qe::CampaignJournal journal(runs_file, o.resume);
     if (journal.dropped_truncated_line())
       std::cerr << "monte_carlo: --resume: dropped a truncated last line of " << runs_file.string() << "\n";
     records = journal.resumed();

@@ -129,7 +129,7 @@ std::vector<WorkItem> shard_items(const Campaign& c, const Shard& shard, const s
 }
 
 std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items, unsigned threads,
-                                        RunJournal& journal, const ProgressOptions& progress) {
+                                        CampaignJournal& journal, const ProgressOptions& progress) {
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};

@@ -51,6 +51,6 @@ struct ProgressOptions {
 /// journal; returns the new records (completion order). A run that throws
 /// stops the others and the exception is rethrown here.
 std::vector<RunRecord> execute_campaign(const Campaign& campaign, const std::vector<WorkItem>& items, unsigned threads,
-                                        RunJournal& journal, const ProgressOptions& progress);
+                                        CampaignJournal& journal, const ProgressOptions& progress);
 
 }  // namespace qsddre::experiments

@@ -48,7 +48,7 @@ ReadBack read_back(const std::filesystem::path& path, bool tolerate_truncation) 
 
 }  // namespace
 
-RunJournal::RunJournal(std::filesystem::path path, bool resume) : path_(std::move(path)) {
+CampaignJournal::CampaignJournal(std::filesystem::path path, bool resume) : path_(std::move(path)) {
   std::string kept = run_csv_header() + "\n";
   if (resume && std::filesystem::exists(path_)) {
     ReadBack back = read_back(path_, true);
@@ -61,11 +61,11 @@ RunJournal::RunJournal(std::filesystem::path path, bool resume) : path_(std::mov
   if (!file_) throw std::runtime_error("runs file " + path_.string() + ": cannot be opened for appending");
 }
 
-RunJournal::~RunJournal() {
+CampaignJournal::~CampaignJournal() {
   if (file_) std::fclose(file_);
 }
 
-void RunJournal::append(const RunRecord& record) {
+void CampaignJournal::append(const RunRecord& record) {
   const std::string line = format_run(record) + "\n";
   const std::lock_guard<std::mutex> lock(mutex_);
   if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)

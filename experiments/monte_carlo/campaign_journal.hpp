@@ -15,16 +15,16 @@
 
 namespace qsddre::experiments {
 
-class RunJournal {
+class CampaignJournal {
  public:
   /// Fresh: creates (truncates) path with the header. Resume: reads it (a
   /// missing file is an empty journal). Throws InputError for a file of
   /// another format (header or a complete line not a run record), naming the
   /// line; std::runtime_error when the file cannot be written.
-  RunJournal(std::filesystem::path path, bool resume);
-  ~RunJournal();
-  RunJournal(const RunJournal&) = delete;
-  RunJournal& operator=(const RunJournal&) = delete;
+  CampaignJournal(std::filesystem::path path, bool resume);
+  ~CampaignJournal();
+  CampaignJournal(const CampaignJournal&) = delete;
+  CampaignJournal& operator=(const CampaignJournal&) = delete;
 
   /// Records read back on resume (file order).
   [[nodiscard]] const std::vector<RunRecord>& resumed() const { return resumed_; }
@@ -44,7 +44,7 @@ class RunJournal {
   bool dropped_truncated_ = false;
 };
 
-/// The records RunJournal(path, true) would resume from (a truncated last
+/// The records CampaignJournal(path, true) would resume from (a truncated last
 /// line dropped); throws like it. Reads only: lets a caller validate first.
 [[nodiscard]] std::vector<RunRecord> read_resumable_runs(const std::filesystem::path& path);
 
