@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "models/control/cascade.hpp"
@@ -14,6 +15,22 @@ namespace qsddre::control {
 namespace {
 
 namespace qs = quadrotor::quaternion_state;
+
+/// The diagnostics columns, in the order do_compute writes them.
+constexpr std::array kDiagnosticNames = {"horizon_s",
+                                         "translation_status",
+                                         "translation_failures",
+                                         "translation_warm_started",
+                                         "translation_fell_back",
+                                         "translation_residual",
+                                         "orientation_status",
+                                         "orientation_failures",
+                                         "orientation_warm_started",
+                                         "orientation_fell_back",
+                                         "orientation_residual",
+                                         "roll_des_rad",
+                                         "pitch_des_rad",
+                                         "pitch_override_active"};
 using quadrotor::Quaternion;
 
 Eigen::Matrix3d checked_inverse(const Eigen::Matrix3d& r, const char* subsystem) {
@@ -95,20 +112,7 @@ void SddreController::reset() {
 }
 
 std::vector<std::string> SddreController::diagnostic_names() const {
-  return {"horizon_s",
-          "translation_status",
-          "translation_failures",
-          "translation_warm_started",
-          "translation_fell_back",
-          "translation_residual",
-          "orientation_status",
-          "orientation_failures",
-          "orientation_warm_started",
-          "orientation_fell_back",
-          "orientation_residual",
-          "roll_des_rad",
-          "pitch_des_rad",
-          "pitch_override_active"};
+  return {kDiagnosticNames.begin(), kDiagnosticNames.end()};
 }
 
 ControllerStats SddreController::stats() const {
@@ -165,7 +169,7 @@ ControlCommand SddreController::do_compute(double t_s, const Eigen::Ref<const Ei
   command.thrust_n = setpoint.thrust_n;
   command.torque_nm = orientation_.input(orientation_error);
 
-  diagnostics.head<14>() << horizon_s, static_cast<double>(kt.status),
+  diagnostics.head<kDiagnosticNames.size()>() << horizon_s, static_cast<double>(kt.status),
       static_cast<double>(translation_.stats.failures()), kt.diagnostics.warm_started ? 1.0 : 0.0,
       kt.diagnostics.fell_back ? 1.0 : 0.0, kt.diagnostics.relative_residual, static_cast<double>(ko.status),
       static_cast<double>(orientation_.stats.failures()), ko.diagnostics.warm_started ? 1.0 : 0.0,
