@@ -27,6 +27,14 @@ says its figures depend on the machine (wall times, benchmark timings): a
 missing CSV keeps the block's current text (no failure), and `--check` does
 not compare it.
 
+`rounding=COLUMN,COLUMN` on a block (the bare word `rounding` on a value)
+says those figures sit at the rounding floor (errors of 1e-16 .. 1e-12, a
+quaternion's norm drift, an adaptive integrator's step count at tight
+tolerances): their last digits change with the compiler, the build type and
+the machine. `--check` compares their numbers to within a factor of 10
+(every other character, and every other column, exactly); the report says
+which figures are marked so.
+
 usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check] REPORT.md [REPORT.md ...]
 
   (default)      fill each REPORT.md in place
@@ -34,7 +42,8 @@ usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check] REPORT.md [R
                  the committed report is left alone (`./qsddre reproduce` does this)
   --results DIR  read the CSVs named `results/...` from DIR/... instead (a test's scratch directory)
   --check        write nothing; compare every block and value that is not `host` (and whose CSV
-                 exists) with the report's committed text; exit 1 listing each that differs
+                 exists) with the report's committed text (`rounding` figures to within a factor
+                 of 10); exit 1 listing each that differs
 """
 import csv
 import fnmatch
@@ -52,8 +61,51 @@ def options(text):
     out = {}
     for key, value in re.findall(r"(\w+)=(\S+)", text):
         out[key] = value
-    out["host"] = "host" in re.sub(r"\w+=\S+", "", text).split()
+    bare = re.sub(r"\w+=\S+", "", text).split()
+    out["host"] = "host" in bare
+    out["rounding_value"] = "rounding" in bare
     return out
+
+
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def within_a_decade(old, new):
+    """Rounding-floor text equal up to its numbers, each within a factor of 10."""
+    if old == new:
+        return True
+    if NUMBER.sub("#", old) != NUMBER.sub("#", new):
+        return False
+    for a, b in zip(NUMBER.findall(old), NUMBER.findall(new)):
+        x, y = float(a), float(b)
+        if x == y:
+            continue
+        if x * y <= 0 or not (math.isfinite(x) and math.isfinite(y)) or max(abs(x), abs(y)) > 10 * min(abs(x), abs(y)):
+            return False
+    return True
+
+
+def tables_agree(old, new, rounding_columns):
+    """A committed table against this run's: equal, except that cells of
+    rounding_columns need only be within_a_decade."""
+    if old == new:
+        return True
+    if not rounding_columns:
+        return False
+    old_rows, new_rows = old.rstrip("\n").split("\n"), new.rstrip("\n").split("\n")
+    if len(old_rows) != len(new_rows) or old_rows[0] != new_rows[0]:
+        return False
+    header = [c.strip() for c in old_rows[0].strip("|").split("|")]
+    for o, n in zip(old_rows, new_rows):
+        o_cells, n_cells = o.strip("|").split("|"), n.strip("|").split("|")
+        if len(o_cells) != len(n_cells):
+            return False
+        for column, a, b in zip(header, o_cells, n_cells):
+            if a == b:
+                continue
+            if column not in rounding_columns or not within_a_decade(a.strip(), b.strip()):
+                return False
+    return True
 
 
 RESULTS = None  # --results DIR: where `results/...` paths resolve
@@ -119,7 +171,8 @@ def fill(report, check=False):
             missing.append(rel)
             return f"{start}_(not generated yet: run `./qsddre reproduce` to produce `{rel}`)_\n{end}"
         new = markdown_table(path, opts)
-        if not opts["host"] and new != old:
+        rounding = set(filter(None, opts.get("rounding", "").split(",")))
+        if not opts["host"] and not tables_agree(old, new, rounding):
             differences.append(f"{report}: table {rel} {rest.strip()}")
         return start + new + end
 
@@ -136,7 +189,8 @@ def fill(report, check=False):
         if value is None:
             missing.append(f"{rel} ({rest.strip()}): {why}")
             return f"{start}_(unresolved: {why})_{end}"
-        if not opts["host"] and value != old:
+        agrees = within_a_decade(old, value) if opts["rounding_value"] else value == old
+        if not opts["host"] and not agrees:
             differences.append(f"{report}: value {rel} {rest.strip()}: committed {old!r}, measured {value!r}")
         return start + value + end
 

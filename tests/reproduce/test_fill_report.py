@@ -3,7 +3,8 @@
 alone; --check compares every block and value not marked `host` with the
 report's text (exit 1 naming the difference); a `host` block keeps its text
 when its CSV is missing and is never compared; --results reads the CSVs from
-another directory. Each case on a scratch report with hand-written CSVs."""
+another directory; `rounding` figures are compared to within a factor of 10.
+Each case on a scratch report with hand-written CSVs."""
 import pathlib
 import subprocess
 import sys
@@ -72,6 +73,26 @@ def main():
         report.write_text(filled)
         r = run("--results", scratch / "results", "--check", report)
         check(r.returncode == 0, f"--check of a report equal up to host figures: exit {r.returncode}: {r.stderr}")
+
+        # `rounding` figures: --check accepts their numbers within a factor of
+        # 10 of the committed ones (rounding-floor digits change with the
+        # build), and nothing else.
+        (csv_dir / "floor.csv").write_text("name,drift,steps\na,2.22e-16,4496\n")
+        rounding_report = (
+            "<!-- BEGIN csv results/{tag}/floor.csv rounding=drift -->\n"
+            "| name | drift | steps |\n| --- | --- | --- |\n| a | {drift} | {steps} |\n<!-- END -->\n"
+            "floor <!-- value results/{tag}/floor.csv column=drift where=name:a rounding -->{value}<!-- /value -->\n"
+        )
+        for drift, steps, value, agrees, why in [
+            ("1.11e-16", "4496", "1.11e-16", True, "a rounding figure within a factor of 10"),
+            ("3e-15", "4496", "2.22e-16", False, "a rounding figure off by more than 10"),
+            ("1.11e-16", "4497", "2.22e-16", False, "a column not marked rounding"),
+            ("2.22e-16", "4496", "3e-15", False, "a rounding value off by more than 10"),
+            ("-2.22e-16", "4496", "2.22e-16", False, "a rounding figure of the other sign"),
+        ]:
+            report.write_text(rounding_report.format(tag=tag, drift=drift, steps=steps, value=value))
+            r = run("--results", scratch / "results", "--check", report)
+            check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
 
         r = run("--bogus", report)
         check(r.returncode != 0 and "unknown option" in r.stderr, "an unknown option was accepted")
