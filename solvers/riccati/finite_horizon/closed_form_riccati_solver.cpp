@@ -16,8 +16,7 @@ namespace qsddre::riccati {
 namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
 constexpr int kHardSignIterations = 12;
-constexpr double kHardDeparture = 0.1;
-constexpr double kHardDepartureNegativeRoot = 1.0;
+constexpr double kHardDeparture = 1.0;
 constexpr double kHardRootSpread = 1e6;
 constexpr double kHardTerminalRcond = 1e-6;
 constexpr double kHardLyapunovRatio = 100.0;
@@ -28,14 +27,15 @@ bool ClosedFormHardness::hard() const {
   // closed-loop problems unflagged (4-6 sign steps; bench_riccati_core's
   // orientation warm row with and without the indicators) and flag the
   // stress family's hard classes (papers/solver-study, "Stress family"):
-  // A = [[-1, 5], [0, -20]] has departure 0.33, lightly damped oscillators
-  // Lyapunov ratios of 1e2..1e4. The departure threshold is lower for the
-  // positive root, whose growing exp(-Acl tau) non-normality inflates beyond
-  // the rounding model; the negative root's decays, and its Acl on the
-  // quadrotor's orientation subsystem has departure 0.88 (a double
-  // integrator's closed loop is far from normal) with accurate answers.
-  const double departure_threshold = positive_root ? kHardDeparture : kHardDepartureNegativeRoot;
-  return !sign_function || care_iterations > kHardSignIterations || departure > departure_threshold ||
+  // lightly damped oscillators have Lyapunov ratios of 1e2..1e4. The
+  // departure from normality flags only far-from-normal closed loops: the
+  // quadrotor's orientation Acl has 0.88 (a double integrator's closed loop)
+  // with accurate answers from both roots. The positive root's other
+  // non-normal failure, its growing exp(-Acl tau) (A = [[-1, 5], [0, -20]]:
+  // departure 0.33, error 3e-3 at 1 s), is caught by evaluate()'s cross-check
+  // against the decaying form, which every such call then pays for instead of
+  // four solves (bench_riccati_core, lyapunov-positive rows).
+  return !sign_function || care_iterations > kHardSignIterations || departure > kHardDeparture ||
          root_spread > kHardRootSpread || terminal_rcond < kHardTerminalRcond ||
          !(lyapunov_ratio <= kHardLyapunovRatio) || root_cancellation > kCancellationRatio;
 }
@@ -113,7 +113,6 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   hardness_ = ClosedFormHardness{};
   hardness_.root_cancellation = root_cancellation;
   if (options_.verification == Verification::Auto) {  // only Auto uses them
-    hardness_.positive_root = root_ == RootSign::Stabilizing;
     hardness_.sign_function = options_.care_method == CareMethod::SignFunction && !care.fell_back;
     hardness_.care_iterations = care.iterations;
     multiply(work_, exponent_.transpose(), exponent_);
@@ -280,6 +279,11 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   result.diagnostics.relative_residual = care_diagnostics_.relative_residual;
   result.diagnostics.rcond_u11 = care_diagnostics_.rcond_u11;
   result.diagnostics.closed_loop_spectral_abscissa = care_diagnostics_.closed_loop_spectral_abscissa;
+  if (tau == 0.0) {  // Eq. (20)'s boundary condition, exactly (the forms give F to u ||K_ss||: F = 0 has no digit)
+    result.K = last_F_;
+    result.diagnostics.error_estimate = 0.0;
+    return;
+  }
   if (stabilising_form_) {
     evaluate_stabilising_form(tau, result);
     return;
@@ -325,11 +329,14 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   multiply(work_, work2_, exp_);  // P^-1 M
   const double pinv_m_norm = work_.norm();
   const double n = static_cast<double>(result.K.rows());
+  // The sum K = K_ss + P^-1 adds n u (||K_ss|| + ||P^-1||), which dominates
+  // where it cancels: F = 0 at tau = 1e-3 s leaves ||K|| ~ tau ||Q|| far below
+  // ||K_ss|| (a 2 x 2 problem: error 3.4e-13 against 5.9e-15 when this term
+  // was missing and the estimate was taken relative to ||K_ss||).
   const double k_error = n * kUnitRoundoff *
                          (pinv_norm * pinv_norm * e_norm_ + pinv_m_norm * pinv_m_norm * d_norm_ +
-                          2.0 * pinv_norm * ex.norm * pinv_m_norm * d_norm_);
-  result.diagnostics.error_estimate =
-      k_error / std::max({result.K.norm(), K_ss_.norm(), std::numeric_limits<double>::min()});
+                          2.0 * pinv_norm * ex.norm * pinv_m_norm * d_norm_ + K_ss_.norm() + pinv_norm);
+  result.diagnostics.error_estimate = k_error / std::max(result.K.norm(), std::numeric_limits<double>::min());
   if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
     result.message = "P^-1 of Eq. (21) is not finite: ||exp(-Acl tau)||_F = " + format_number(ex.norm) +

@@ -84,7 +84,6 @@ struct ClosedFormHardness {
   /// closed loop has eigenvalues near the imaginary axis (light damping, small Q)
   double lyapunov_ratio = 0.0;
   bool sign_function = true;   ///< the CARE root came from the sign function
-  bool positive_root = false;  ///< lyapunov-positive (the departure counts only there)
   /// ||K_ss^-||_F / ||K_ss^+||_F when the negative-root solver compared them
   /// (0 otherwise); above kCancellationRatio it uses the stabilising form
   double root_cancellation = 0.0;
