@@ -83,7 +83,7 @@ struct ClosedFormHardness {
   /// Lyapunov operator's (and the CARE's) conditioning; large when the
   /// closed loop has eigenvalues near the imaginary axis (light damping, small Q)
   double lyapunov_ratio = 0.0;
-  bool sign_function = true;   ///< the CARE root came from the sign function
+  bool sign_function = true;  ///< the CARE root came from the sign function
   /// ||K_ss^-||_F / ||K_ss^+||_F when the negative-root solver compared them
   /// (0 otherwise); above kCancellationRatio it uses the stabilising form
   double root_cancellation = 0.0;
