@@ -38,23 +38,22 @@ void add_builtins(RiccatiSolverRegistry& registry) {
       "state-transition-stepped", "modified Davison-Maki: re-initialised every sub-interval (<= 1 / spectral abscissa)",
       []<class S>(const Options& o) { return std::make_unique<S>(DavisonMaki::Stepped, o); });
   // The options each honours (--solver-option KEY=VALUE; solver_options.hpp).
+  // Every finite-horizon solver honours max_error_estimate and verification
+  // (auto | always | off: the perturbation check of FiniteHorizonRiccatiSolver::solve).
+  const std::vector<std::string> checked = {"max_error_estimate", "verification"};
   const std::vector<std::string> care = {"care_method", "warm_start", "imaginary_axis_tolerance"};
-  auto with = [](std::vector<std::string> keys, std::initializer_list<const char*> more) {
+  auto with = [](std::vector<std::string> keys, const std::vector<std::string>& more) {
     keys.insert(keys.end(), more.begin(), more.end());
     return keys;
   };
-  // "verification" (auto | always | off): the perturbation check of every
-  // finite-horizon solver (FiniteHorizonRiccatiSolver::solve).
-  registry.declare_options("lyapunov-negative", with(care, {"max_error_estimate", "verification"}));
-  registry.declare_options("lyapunov-positive", with(care, {"max_error_estimate", "verification"}));
+  registry.declare_options("lyapunov-negative", with(care, checked));
+  registry.declare_options("lyapunov-positive", with(care, checked));
   registry.declare_options("steady-state", care);
-  registry.declare_options("backward-rk4",
-                           {"max_step_s", "max_integration_steps", "max_error_estimate", "verification"});
-  registry.declare_options("backward-cvode", {"relative_tolerance", "absolute_tolerance", "max_integration_steps",
-                                              "max_error_estimate", "verification"});
-  registry.declare_options("state-transition", {"max_error_estimate", "verification"});
-  registry.declare_options("state-transition-stepped",
-                           {"subinterval_s", "max_subintervals", "max_error_estimate", "verification"});
+  registry.declare_options("backward-rk4", with({"max_step_s", "max_integration_steps"}, checked));
+  registry.declare_options("backward-cvode",
+                           with({"relative_tolerance", "absolute_tolerance", "max_integration_steps"}, checked));
+  registry.declare_options("state-transition", checked);
+  registry.declare_options("state-transition-stepped", with({"subinterval_s", "max_subintervals"}, checked));
 }
 
 }  // namespace

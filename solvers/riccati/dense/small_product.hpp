@@ -36,4 +36,11 @@ void multiply_subtract(Dst& dst, const Lhs& a, const Rhs& b) {
     dst.noalias() -= a.lazyProduct(b);
 }
 
+/// dst = t x t^T, formed as (t x) t^T through work (no aliasing among the three).
+template <class Dst, class T, class X, class Work>
+void congruence(Dst& dst, const T& t, const X& x, Work& work) {
+  multiply(work, t, x);
+  multiply(dst, work, t.transpose());
+}
+
 }  // namespace qsddre::riccati

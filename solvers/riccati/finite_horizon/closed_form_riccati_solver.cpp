@@ -228,8 +228,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result
     result.message = "exp(Acl+ tau) of the stabilising form: " + ex.message;
     return;
   }
-  multiply(work_, exp_, G_);
-  multiply(P_, work_, exp_.transpose());
+  congruence(P_, exp_, G_, work_);
   P_ = G_ - P_;  // W
   // L = (I + X0 W)^-1 X0 = X0 (I + W X0)^-1 (symmetric); K = K_ss^+ + M^T L M
   multiply(work_, X0_, P_);
@@ -279,18 +278,16 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   result.diagnostics.relative_residual = care_diagnostics_.relative_residual;
   result.diagnostics.rcond_u11 = care_diagnostics_.rcond_u11;
   result.diagnostics.closed_loop_spectral_abscissa = care_diagnostics_.closed_loop_spectral_abscissa;
-  if (tau == 0.0) {  // Eq. (20)'s boundary condition, exactly (the forms give F to u ||K_ss||: F = 0 has no digit)
+  // K = F exactly: at tau = 0 (Eq. 20's boundary condition; the forms give F
+  // only to u ||K_ss||, and F = 0 then has no correct digit), and when F = K_ss
+  // (Pi = K - K_ss = 0 is a fixed point of Eq. 19; never in the stabilising form)
+  if (tau == 0.0 || terminal_is_root_) {
     result.K = last_F_;
     result.diagnostics.error_estimate = 0.0;
     return;
   }
   if (stabilising_form_) {
     evaluate_stabilising_form(tau, result);
-    return;
-  }
-  if (terminal_is_root_) {  // Pi = K - K_ss = 0 is a fixed point of Eq. (19)
-    result.K = last_F_;
-    result.diagnostics.error_estimate = 0.0;
     return;
   }
   // Eq. (21): P = E + e^{-Acl tau} D e^{-Acl^T tau}
@@ -301,8 +298,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
     result.message = "exp(-Acl tau) in Eq. (21): " + ex.message;
     return;
   }
-  multiply(work_, exp_, D_);
-  multiply(P_, work_, exp_.transpose());
+  congruence(P_, exp_, D_, work_);
   P_ += E_;
   if (!P_.allFinite()) {
     result.status = RiccatiStatus::ExponentialOverflow;
@@ -315,8 +311,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
   const double pinv_norm = work2_.norm();
   result.K = K_ss_;
   if (schur_coordinates_) {  // K = K_ss + V P^-1 V^T
-    multiply(work_, V_, work2_);
-    multiply(P_, work_, V_.transpose());
+    congruence(P_, V_, work2_, work_);
     result.K += 0.5 * (P_ + P_.transpose());
   } else {
     result.K += 0.5 * (work2_ + work2_.transpose());
