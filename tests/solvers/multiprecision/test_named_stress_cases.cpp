@@ -71,12 +71,16 @@ TEST(NamedStressCases, StiffChainNegativeRootIsAccurate) {
   }
 }
 
-TEST(NamedStressCases, StiffChainSteppedStateTransitionEstimateBoundsItsError) {
+// The chain is well conditioned as a finite-horizon problem (the oracle's
+// two methods agree), so the stepped solver, which needs no CARE, must answer
+// it: accurate (errors 3e-14 .. 1.4e-10 measured) and with an estimate that
+// bounds the error (it once reported 2e-18 .. 8e-16, 100-1000 x too low).
+TEST(NamedStressCases, StiffChainSteppedStateTransitionIsAccurateAndVouches) {
   for (const double tau : {0.01, 1.0, 200.0}) {
     const Outcome o = solve_against_oracle("state-transition-stepped", stiff_chain_case(), tau);
-    if (o.result.ok()) {
-      EXPECT_LE(o.relative_error, 10.0 * o.result.diagnostics.error_estimate) << "tau = " << tau;
-    }
+    ASSERT_TRUE(o.result.ok()) << "tau = " << tau << ": " << o.result.message;
+    EXPECT_LE(o.relative_error, 1e-8) << "tau = " << tau;  // "accurate" of the study
+    EXPECT_LE(o.relative_error, 10.0 * o.result.diagnostics.error_estimate) << "tau = " << tau;
   }
 }
 
