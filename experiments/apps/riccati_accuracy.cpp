@@ -59,7 +59,7 @@ int run_stress(const std::filesystem::path& out_dir, std::vector<std::string> so
   family_options.problems_per_class = quick ? 2 : problems_per_class;
   const auto family = qe::stress_family(family_options);
   std::erase(solvers, std::string(qe::kInfiniteHorizonBaseline));  // it does not claim K(tau)
-  auto options = qe::stress_solver_options();
+  auto options = qe::study_solver_options();
   options.verification = verification;
   std::cerr << "riccati_accuracy --stress: " << solvers.size() << " solvers x " << family.size() << " problems x "
             << qe::stress_horizons_s().size() << " horizons, out=" << out_dir.string() << "\n";

@@ -18,10 +18,6 @@ double StressPoint::ratio() const {
   return relative_error / error_estimate;
 }
 
-riccati::RiccatiSolverOptions stress_solver_options() {
-  return study_solver_options();
-}
-
 namespace {
 
 std::string verdict_of(const StressPoint& p, bool have_reference) {
@@ -106,7 +102,7 @@ Table stress_summary_table(const std::vector<StressPoint>& points, bool by_class
     t.middling += p.verdict == "middling";
     t.failure += p.verdict == "failure";
     t.lie += p.verdict == "lie";
-    if (std::isfinite(p.ratio()) || std::isinf(p.ratio())) t.ratios.push_back(p.ratio());
+    if (const double ratio = p.ratio(); !std::isnan(ratio)) t.ratios.push_back(ratio);
   }
   for (const auto& key : order) {
     const Tally& t = tallies[key];

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "experiments/core/table.hpp"
+#include "experiments/study/riccati_accuracy.hpp"
 #include "experiments/study/stress_family.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
@@ -40,14 +41,10 @@ struct StressPoint {
   [[nodiscard]] double ratio() const;
 };
 
-/// Solver options of the stress study: study_solver_options() (backward-*
-/// capped at 2e5 integrator steps).
-[[nodiscard]] riccati::RiccatiSolverOptions stress_solver_options();
-
 [[nodiscard]] std::vector<StressPoint> run_stress_study(
     const std::vector<StressProblem>& problems, const std::vector<std::string>& solvers,
     const std::vector<double>& horizons_s, const StressReference& reference,
-    const riccati::RiccatiSolverOptions& options = stress_solver_options());
+    const riccati::RiccatiSolverOptions& options = study_solver_options());
 
 /// Per solver (and per class when by_class): points, accurate, middling,
 /// failure, lie, and the successes' actual / estimate: median, 99th
@@ -66,6 +63,6 @@ struct StressPoint {
 /// no: an earlier point was not).
 [[nodiscard]] Table stress_breakdown_table(const std::vector<StressProblem>& problems,
                                            const std::vector<StressPoint>& points,
-                                           const riccati::RiccatiSolverOptions& options = stress_solver_options());
+                                           const riccati::RiccatiSolverOptions& options = study_solver_options());
 
 }  // namespace qsddre::experiments
