@@ -155,10 +155,7 @@ void BackwardIntegrationSolver<N, M>::do_solve(const Problem& p, double horizon_
 template <int N, int M>
 typename BackwardIntegrationSolver<N, M>::Base::VerificationRequest
 BackwardIntegrationSolver<N, M>::verification_wanted(const Problem& /*problem*/, const Result& /*result*/) const {
-  const bool wanted =
-      options_.verification == Verification::Always ||
-      (options_.verification == Verification::Auto && coupling_.r_condition_lower_bound() > kIllConditionedR);
-  return {wanted, options_.max_error_estimate};
+  return Base::verification_request(options_, coupling_.r_condition_lower_bound() > kIllConditionedR);
 }
 
 template class BackwardIntegrationSolver<Eigen::Dynamic, Eigen::Dynamic>;

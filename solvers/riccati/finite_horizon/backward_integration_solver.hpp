@@ -72,6 +72,7 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   /// the same in the answer and the comparison run, which cannot see it
   /// (cond(R) 1e6..1e10: errors 10-20 x the comparison's difference).
   typename Base::VerificationRequest verification_wanted(const Problem& problem, const Result& result) const override;
+  [[nodiscard]] bool remembers_last_problem() const override { return false; }  // each solve starts from F
   /// 1e4: u cond(R) stays below 1e-12, far under max_error_estimate.
   static constexpr double kIllConditionedR = 1e4;
 

@@ -393,9 +393,7 @@ void ClosedFormRiccatiSolver<N, M>::do_solve(const Problem& p, double horizon_s,
 template <int N, int M>
 typename ClosedFormRiccatiSolver<N, M>::Base::VerificationRequest ClosedFormRiccatiSolver<N, M>::verification_wanted(
     const Problem& /*problem*/, const Result& /*result*/) const {
-  const bool wanted = options_.verification == Verification::Always ||
-                      (options_.verification == Verification::Auto && !terminal_is_root_ && hardness_.hard());
-  return {wanted, options_.max_error_estimate};
+  return Base::verification_request(options_, !terminal_is_root_ && hardness_.hard());
 }
 
 template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -240,8 +240,10 @@ void FiniteHorizonRiccatiSolver<N, M>::verify(const Problem& problem, double hor
   // The perturbed solves replaced what the solver keeps of the last problem
   // (warm start, "only tau changed" reuse): solve the problem itself again so
   // that the next call finds its own state.
-  Result restored;
-  do_solve(problem, horizon_s, restored);
+  if (remembers_last_problem()) {
+    Result restored;
+    do_solve(problem, horizon_s, restored);
+  }
   const double own = result.diagnostics.error_estimate;
   const double checked = kVerificationSafety * spread;
   result.diagnostics.error_estimate = std::isnan(own) ? checked : std::max(own, checked);

@@ -113,6 +113,18 @@ class FiniteHorizonRiccatiSolver {
                                                                 const Result& /*result*/) const {
     return {};
   }
+  /// The request options.verification makes: Always and Off decide alone;
+  /// Auto checks when the solver judges the problem `hard`.
+  /// Whether do_solve keeps something of the last problem for the next call
+  /// (warm start, "only tau changed" reuse); then the perturbation check
+  /// solves the problem itself once more after the perturbed solves. A
+  /// solver that keeps nothing says false and saves that solve.
+  [[nodiscard]] virtual bool remembers_last_problem() const { return true; }
+  [[nodiscard]] static VerificationRequest verification_request(const RiccatiSolverOptions& options, bool hard) {
+    const bool wanted =
+        options.verification == Verification::Always || (options.verification == Verification::Auto && hard);
+    return {wanted, options.max_error_estimate};
+  }
   RiccatiCounters counters_;
 
  private:

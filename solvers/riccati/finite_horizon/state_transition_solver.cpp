@@ -216,7 +216,8 @@ void StateTransitionSolver<N, M>::do_solve(const Problem& p, double horizon_s, R
 template <int N, int M>
 typename StateTransitionSolver<N, M>::Base::VerificationRequest StateTransitionSolver<N, M>::verification_wanted(
     const Problem& /*problem*/, const Result& /*result*/) const {
-  return {options_.verification != Verification::Off, options_.max_error_estimate};
+  // every answer (papers/solver-study, "The stress family")
+  return Base::verification_request(options_, /*hard=*/true);
 }
 
 template class StateTransitionSolver<Eigen::Dynamic, Eigen::Dynamic>;

@@ -71,6 +71,7 @@ class StateTransitionSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// Always): the first-order bound and the asymmetry signal both miss
   /// errors on stiff problems (100-1000 x low on a 1e4 : 1e-2 chain).
   typename Base::VerificationRequest verification_wanted(const Problem& problem, const Result& result) const override;
+  [[nodiscard]] bool remembers_last_problem() const override { return false; }  // each solve starts from F
 
  private:
   void resize(Eigen::Index n);
