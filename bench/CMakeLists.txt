@@ -15,11 +15,12 @@ endfunction()
 qsddre_add_bench(bench_core SOURCES bench_core.cpp LIBS qsddre::experiments)
 qsddre_add_bench(bench_plant SOURCES bench_plant.cpp LIBS qsddre::experiments)
 
-# Riccati building blocks and registered solvers, with SLICOT (SB02MD, SB03MD)
-# on the same inputs for the ratio (bench/README.md).
+# Riccati building blocks and registered solvers, with SLICOT (SB02MD, SB03MD,
+# and the peers' whole finite-horizon step: SB02MD + SB03MD + MB05OD) on the
+# same inputs for the ratio (bench/README.md).
 find_library(QSDDRE_BENCH_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
-qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp
+qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp bench_riccati_peer_step.cpp
   LIBS qsddre_test_support ${QSDDRE_BENCH_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_bench(bench_integrators SOURCES bench_integrators.cpp LIBS qsddre_test_support)
 qsddre_add_bench(bench_matrix_exponential SOURCES bench_matrix_exponential.cpp LIBS qsddre_test_support)

@@ -1,6 +1,9 @@
 // Riccati building blocks and every registered finite-horizon solver, with
 // SLICOT's SB02MD / SB02OD / SB03MD on the same inputs in the same binary (so ratios
 // are measured in one run; the host switches speed states, see README.md).
+// The peers' whole finite-horizon step in C + SLICOT (SB02MD + SB03MD +
+// MB05OD), rows slicot-step-{negative,positive}/..., is registered by
+// bench_riccati_peer_step.cpp, linked into the same binary.
 //
 // Suites are stamped per registered solver at start-up (iterating the
 // registry), so a newly registered solver appears without editing this file:

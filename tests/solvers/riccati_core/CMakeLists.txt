@@ -12,7 +12,7 @@ install(PROGRAMS $<TARGET_FILE:test_riccati_solvers> DESTINATION ${CMAKE_INSTALL
 # SLICOT is a test-only dependency (Fortran static library).
 find_library(QSDDRE_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
-qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp test_care_driver.cpp
+qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp test_care_driver.cpp test_slicot_step.cpp
   LIBS qsddre_test_support ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_test(test_care_reference_oracle SOURCES test_care_reference_oracle.cpp
   LIBS qsddre_test_support qsddre_multiprecision ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
