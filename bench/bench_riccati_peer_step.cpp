@@ -8,6 +8,7 @@
 // every call; orientation/warm: the same 4000 samples of the attitude
 // trajectory at 1 kHz (SLICOT has no warm start: cold and warm differ only
 // in the data). Counter: failures (per call; the label names the routine).
+// slicot-sb02md/orientation/warm: SB02MD alone on those samples.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -47,7 +48,26 @@ void slicot_step(benchmark::State& state, bool anti_stabilizing, std::string whi
   if (step.failed_routine() != nullptr) state.SetLabel(step.failed_routine());
 }
 
+// SB02MD alone on the warm row's data (S = B R^-1 B^T precomputed, as for
+// bench_riccati_core.cpp's slicot-sb02md/<subsystem> rows, which solve the
+// hover problems): the CARE share of the step on the trajectory.
+void slicot_sb02md_trajectory(benchmark::State& state) {
+  const std::vector<rc::DynamicProblem> samples = step_inputs("trajectory");
+  std::vector<Eigen::MatrixXd> input_weights;
+  for (const auto& p : samples) input_weights.push_back(qt::input_weight_s(p.B, p.R));
+  qt::SlicotCareWorkspace care(static_cast<int>(samples.front().A.rows()));
+  double rcond = 0.0, failures = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (care.solve(samples[k].A, input_weights[k], samples[k].Q, true, rcond) != 0) failures += 1;
+    k = k + 1 < samples.size() ? k + 1 : 0;
+    benchmark::DoNotOptimize(care.q.data());
+  }
+  state.counters["failures"] = failures / static_cast<double>(state.iterations());
+}
+
 const bool registered = [] {
+  benchmark::RegisterBenchmark("slicot-sb02md/orientation/warm", slicot_sb02md_trajectory);
   for (const bool anti_stabilizing : {true, false}) {
     const std::string name = anti_stabilizing ? "slicot-step-negative" : "slicot-step-positive";
     const std::pair<const char*, double> horizons[] = {{"0.1", 0.1}, {"1", 1.0}, {"10", 10.0}};
