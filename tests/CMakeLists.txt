@@ -25,6 +25,7 @@ add_subdirectory(experiments)
 add_subdirectory(study)
 add_subdirectory(fuzz)
 add_subdirectory(reproduce)
+add_subdirectory(campaigns)
 add_subdirectory(python)
 
 # The installed package is usable from an outside CMake project
