@@ -6,7 +6,10 @@
 # shard 1's journal is cut back to what a task killed mid-run leaves (two
 # runs and half a line), shards 1 and 2 are requeued with `scontrol requeue`,
 # and the merge, released only then, must still equal the unsharded run, with
-# shard 1 resuming its two runs and shard 2 flying nothing again. The
+# shard 1 resuming its two runs and shard 2 flying nothing again. Then a
+# task is requeued while it runs (one shard of 600 short runs, requeued once
+# 5 are in its journal): Slurm kills it, and its rerun must resume what the
+# killed run had journalled and merge to the unsharded run's files. The
 # parallel script is rerun the same way after cutting one journal.
 #
 # The test starts munged, slurmctld and slurmd itself (a generated slurm.conf
@@ -83,14 +86,15 @@ trap cleanup EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# wait_until WHAT COMMAND...: poll COMMAND every 0.5 s until it succeeds, at most kTimeoutS.
+# wait_until WHAT COMMAND...: poll COMMAND every poll_s seconds until it succeeds, at most kTimeoutS.
+poll_s=0.5
 wait_until() {
   local what="$1" deadline
   shift
   deadline=$(($(date +%s) + kTimeoutS))
   until "$@"; do
     [ "$(date +%s)" -lt "$deadline" ] || fail "timed out after $kTimeoutS s waiting for $what"
-    sleep 0.5
+    sleep "$poll_s"
   done
 }
 
@@ -111,10 +115,11 @@ completed_after_restart() {
   [[ "$line" == *"JobState=COMPLETED"* && "$line" == *"Restarts=1"* ]]
 }
 
-# same_as_unsharded DIR: every file of the unsharded run but provenance.json is in DIR, byte for byte.
+# same_as_unsharded DIR [REFERENCE]: every file of the unsharded run REFERENCE (default $tmp/unsharded)
+# but provenance.json is in DIR, byte for byte.
 same_as_unsharded() {
   local f name compared=0
-  for f in "$tmp"/unsharded/*; do
+  for f in "${2:-$tmp/unsharded}"/*; do
     name="$(basename "$f")"
     [ "$name" = provenance.json ] && continue
     cmp "$f" "$1/$name" || fail "$1/$name differs from the unsharded run's"
@@ -130,6 +135,13 @@ cut_journal() {
   keep=$(($(head -n 3 "$runs" | wc -c) + 9))  # header + 2 runs + 9 characters
   head -c "$keep" "$runs" >"$runs.cut"
   mv "$runs.cut" "$runs"
+}
+
+journal_runs() {  # journal_runs SHARD_DIR: the complete runs in its journal
+  local lines
+  [ -f "$1/runs.csv" ] || { echo 0; return; }
+  lines="$(wc -l <"$1/runs.csv")"
+  echo $((lines > 0 ? lines - 1 : 0))
 }
 
 expect_in_log() {  # expect_in_log FILE TEXT
@@ -220,6 +232,32 @@ expect_in_log "$tmp/slurm/logs/shard_2.log" "0 runs to fly ($kRunsPerShard resum
 scontrol release "$merge_job"
 wait_until "merge job $merge_job" jobs_completed "$merge_job"
 same_as_unsharded "$tmp/slurm/merged"
+# ---- A task requeued while it runs: Slurm kills it mid-campaign, and the rerun resumes its journal.
+# One shard of 600 cheap runs (~2 s): requeued as soon as 5 runs are in its journal.
+live_args=(--runs 600 --quick --tf 5 --controller pd)
+readonly kLiveRuns=600
+"$monte_carlo" "${live_args[@]}" --threads 1 --no-plots --out "$tmp/live_unsharded" >/dev/null \
+  2>"$tmp/live_unsharded.log" || fail "the unsharded run of the live campaign failed"
+submitted="$("$campaign_sh" slurm --hold --shards 1 --out "$tmp/live" --bin "$monte_carlo" --no-plots \
+  -- "${live_args[@]}")"
+live_array="$(sed -n 's/^array_job=//p' <<<"$submitted")"
+live_merge="$(sed -n 's/^merge_job=//p' <<<"$submitted")"
+slurm_jobs+=("$live_array" "$live_merge")
+live_task_running() {
+  [ "$(squeue -h -j "${live_array}_0" -o %T)" = RUNNING ] && [ "$(journal_runs "$tmp/live/shard_0")" -ge 5 ]
+}
+poll_s=0.1 wait_until "task ${live_array}_0 running with 5 runs done" live_task_running
+scontrol requeue "${live_array}_0"
+wait_until "requeued running task ${live_array}_0" completed_after_restart "${live_array}_0"
+resumed="$(sed -n 's/.*runs to fly (\([0-9]*\) resumed).*/\1/p' "$tmp/live/logs/shard_0.log" | tail -n 1)"
+{ [ -n "$resumed" ] && [ "$resumed" -ge 5 ] && [ "$resumed" -lt "$kLiveRuns" ]; } ||
+  fail "the requeued running task resumed '${resumed}' runs, not 5 .. $((kLiveRuns - 1)): was it killed mid-campaign?"
+expect_in_log "$tmp/live/logs/shard_0.log" "(restart 1)"
+scontrol release "$live_merge"
+wait_until "merge job $live_merge" jobs_completed "$live_merge"
+same_as_unsharded "$tmp/live/merged" "$tmp/live_unsharded"
+echo "slurm: a running task requeued after its journal had 5 runs resumed $resumed of $kLiveRuns"
+
 echo "slurm: array, requeue and merge done after $(awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s"
 
 # ---- GNU parallel, then a rerun after cutting a journal.
@@ -237,5 +275,5 @@ expect_in_log "$tmp/parallel/logs/shard_0.log" "$((kRunsPerShard - 2)) runs to f
 expect_in_log "$tmp/parallel/logs/shard_2.log" "0 runs to fly ($kRunsPerShard resumed)"
 same_as_unsharded "$tmp/parallel/merged"
 
-echo "campaign engines: Slurm (with requeue) and GNU parallel (with a rerun) merge to the unsharded run's files;" \
+echo "campaign engines: Slurm (requeue of a finished and of a running task) and GNU parallel (a rerun) merge to the unsharded run's files;" \
   "$(awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s"
