@@ -148,9 +148,14 @@ expect_in_log() {  # expect_in_log FILE TEXT
   grep -qF -- "$2" "$1" || fail "$1 does not say \"$2\""
 }
 
-# The reference: the same campaign, one unsharded run.
+# The references: the same campaigns, one unsharded run each. The live campaign: one shard of 600
+# cheap runs (~2 s), requeued while it runs as soon as 5 runs are in its journal.
+live_args=(--runs 600 --quick --tf 5 --controller pd)
+readonly kLiveRuns=600
 "$monte_carlo" "${campaign_args[@]}" --threads 1 --no-plots --out "$tmp/unsharded" >/dev/null 2>"$tmp/unsharded.log" ||
   fail "the unsharded run failed"
+"$monte_carlo" "${live_args[@]}" --threads 1 --no-plots --out "$tmp/live_unsharded" >/dev/null \
+  2>"$tmp/live_unsharded.log" || fail "the unsharded run of the live campaign failed"
 
 # ---- A single-node Slurm cluster of this host.
 host="$(hostname -s)"
@@ -167,7 +172,8 @@ munged --foreground --key-file="$tmp/munge.key" --socket="$tmp/munge/munge.socke
 daemon_pids+=($!)
 wait_until "munged's socket" test -S "$tmp/munge/munge.socket"
 
-# cred_expire=5: a requeued job is eligible again after cred_expire + 1 s (default 120 s).
+# cred_expire=5: a requeued job is eligible again after cred_expire + 1 s (default 120 s; 5 is the
+# least Slurm takes: cred_expire=1 gave the default).
 # sched_interval=1: the main scheduler looks at pending jobs every second (default 60 s).
 cat >"$tmp/slurm.conf" <<CONF
 ClusterName=qsddretest
@@ -213,41 +219,43 @@ wait_until "node $host idle in sinfo" node_idle
 echo "slurm: cluster up after $(awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s"
 
 # ---- The Slurm array + merge, the merge held until the requeued tasks are done.
-submitted="$("$campaign_sh" slurm --hold --shards "$kShards" --out "$tmp/slurm" --bin "$monte_carlo" --no-plots \
-  -- "${campaign_args[@]}")"
-array_job="$(sed -n 's/^array_job=//p' <<<"$submitted")"
-merge_job="$(sed -n 's/^merge_job=//p' <<<"$submitted")"
-{ [ -n "$array_job" ] && [ -n "$merge_job" ]; } || fail "campaign.sh slurm printed no job ids: $submitted"
-slurm_jobs=("$array_job" "$merge_job")
-wait_until "array job $array_job" jobs_completed "$array_job"
-[ "$(squeue -h -j "$merge_job" -o %T)" = PENDING ] || fail "the held merge job $merge_job is not pending"
+# submit OUT SHARDS MONTE_CARLO_OPTIONS...: campaign.sh slurm, the merge held; sets array_job, merge_job.
+submit() {
+  local out="$1" shards="$2" submitted
+  shift 2
+  submitted="$("$campaign_sh" slurm --hold --shards "$shards" --out "$out" --bin "$monte_carlo" --no-plots -- "$@")"
+  array_job="$(sed -n 's/^array_job=//p' <<<"$submitted")"
+  merge_job="$(sed -n 's/^merge_job=//p' <<<"$submitted")"
+  { [ -n "$array_job" ] && [ -n "$merge_job" ]; } || fail "campaign.sh slurm printed no job ids: $submitted"
+  slurm_jobs+=("$array_job" "$merge_job")
+}
+submit "$tmp/slurm" "$kShards" "${campaign_args[@]}"
+main_array="$array_job" main_merge="$merge_job"
+wait_until "array job $main_array" jobs_completed "$main_array"
+[ "$(squeue -h -j "$main_merge" -o %T)" = PENDING ] || fail "the held merge job $main_merge is not pending"
 
 cut_journal "$tmp/slurm/shard_1"
-scontrol requeue "${array_job}_1,${array_job}_2"
-wait_until "requeued task ${array_job}_1" completed_after_restart "${array_job}_1"
-wait_until "requeued task ${array_job}_2" completed_after_restart "${array_job}_2"
-expect_in_log "$tmp/slurm/logs/shard_1.log" "dropped a truncated last line"
-expect_in_log "$tmp/slurm/logs/shard_1.log" "$((kRunsPerShard - 2)) runs to fly (2 resumed)"
-expect_in_log "$tmp/slurm/logs/shard_2.log" "0 runs to fly ($kRunsPerShard resumed)"
-scontrol release "$merge_job"
-wait_until "merge job $merge_job" jobs_completed "$merge_job"
-same_as_unsharded "$tmp/slurm/merged"
-# ---- A task requeued while it runs: Slurm kills it mid-campaign, and the rerun resumes its journal.
-# One shard of 600 cheap runs (~2 s): requeued as soon as 5 runs are in its journal.
-live_args=(--runs 600 --quick --tf 5 --controller pd)
-readonly kLiveRuns=600
-"$monte_carlo" "${live_args[@]}" --threads 1 --no-plots --out "$tmp/live_unsharded" >/dev/null \
-  2>"$tmp/live_unsharded.log" || fail "the unsharded run of the live campaign failed"
-submitted="$("$campaign_sh" slurm --hold --shards 1 --out "$tmp/live" --bin "$monte_carlo" --no-plots \
-  -- "${live_args[@]}")"
-live_array="$(sed -n 's/^array_job=//p' <<<"$submitted")"
-live_merge="$(sed -n 's/^merge_job=//p' <<<"$submitted")"
-slurm_jobs+=("$live_array" "$live_merge")
+scontrol requeue "${main_array}_1,${main_array}_2"
+
+# ---- While those wait out the requeue delay: a task requeued while it runs. Slurm kills it
+# mid-campaign, and its rerun resumes the journal the killed run left.
+submit "$tmp/live" 1 "${live_args[@]}"
+live_array="$array_job" live_merge="$merge_job"
 live_task_running() {
   [ "$(squeue -h -j "${live_array}_0" -o %T)" = RUNNING ] && [ "$(journal_runs "$tmp/live/shard_0")" -ge 5 ]
 }
 poll_s=0.1 wait_until "task ${live_array}_0 running with 5 runs done" live_task_running
 scontrol requeue "${live_array}_0"
+
+wait_until "requeued task ${main_array}_1" completed_after_restart "${main_array}_1"
+wait_until "requeued task ${main_array}_2" completed_after_restart "${main_array}_2"
+expect_in_log "$tmp/slurm/logs/shard_1.log" "dropped a truncated last line"
+expect_in_log "$tmp/slurm/logs/shard_1.log" "$((kRunsPerShard - 2)) runs to fly (2 resumed)"
+expect_in_log "$tmp/slurm/logs/shard_2.log" "0 runs to fly ($kRunsPerShard resumed)"
+scontrol release "$main_merge"
+wait_until "merge job $main_merge" jobs_completed "$main_merge"
+same_as_unsharded "$tmp/slurm/merged"
+
 wait_until "requeued running task ${live_array}_0" completed_after_restart "${live_array}_0"
 resumed="$(sed -n 's/.*runs to fly (\([0-9]*\) resumed).*/\1/p' "$tmp/live/logs/shard_0.log" | tail -n 1)"
 { [ -n "$resumed" ] && [ "$resumed" -ge 5 ] && [ "$resumed" -lt "$kLiveRuns" ]; } ||
@@ -257,7 +265,6 @@ scontrol release "$live_merge"
 wait_until "merge job $live_merge" jobs_completed "$live_merge"
 same_as_unsharded "$tmp/live/merged" "$tmp/live_unsharded"
 echo "slurm: a running task requeued after its journal had 5 runs resumed $resumed of $kLiveRuns"
-
 echo "slurm: array, requeue and merge done after $(awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s"
 
 # ---- GNU parallel, then a rerun after cutting a journal.
