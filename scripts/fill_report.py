@@ -35,7 +35,13 @@ the machine. `--check` compares their numbers to within a factor of 10
 (every other character, and every other column, exactly); the report says
 which figures are marked so.
 
-usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check] REPORT.md [REPORT.md ...]
+`--check --only EXP,EXP` compares only the blocks and values that read
+`results/EXP/...` of a named experiment (a test that re-runs a few of a
+report's experiments); every other block and value is listed as "not
+checked" (never as agreeing), and a named experiment that no compared block
+or value reads is an error.
+
+usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check [--only EXP,...]] REPORT.md [REPORT.md ...]
 
   (default)      fill each REPORT.md in place
   --out DIR      write the filled copy to DIR/<report path> (e.g. results/papers/nekoo2022/README.md);
@@ -44,6 +50,8 @@ usage: scripts/fill_report.py [--out DIR] [--results DIR] [--check] REPORT.md [R
   --check        write nothing; compare every block and value that is not `host` (and whose CSV
                  exists) with the report's committed text (`rounding` figures to within a factor
                  of 10); exit 1 listing each that differs
+  --only EXP,...  with --check: compare only what reads results/EXP/ of these experiments; list the
+                 rest as not checked; exit 1 if a named experiment has nothing compared
 """
 import csv
 import fnmatch
@@ -109,6 +117,17 @@ def tables_agree(old, new, rounding_columns):
 
 
 RESULTS = None  # --results DIR: where `results/...` paths resolve
+ONLY = None  # --only EXP,...: the experiments whose blocks and values --check compares
+
+
+def experiment_of(rel):
+    """The experiment whose results `rel` reads (`results/EXP/...`), else None."""
+    parts = rel.split("/")
+    return parts[1] if len(parts) > 2 and parts[0] == "results" else None
+
+
+def checked(rel):
+    return ONLY is None or experiment_of(rel) in ONLY
 
 
 def csv_path(rel):
@@ -155,14 +174,22 @@ def markdown_table(path, opts):
     return "\n".join(lines) + "\n"
 
 
-def fill(report, check=False):
+def fill(report):
     """The filled text of `report`; the problems found; the differences to
-    the current text of the blocks `--check` compares."""
+    the current text of the blocks `--check` compares; the blocks --only
+    leaves out; the experiment of each block and value compared."""
     text = report.read_text()
-    missing, differences = [], []
+    missing, differences, unchecked, compared = [], [], [], []
+
+    def left_out(kind, match):
+        """A block or value of an experiment --only does not name: kept as committed."""
+        unchecked.append(f"{report}: {kind} {match.group(2)} {match.group(3).strip()}".rstrip())
+        return match.group(0)
 
     def replace(match):
         start, rel, rest, old, end = match.groups()
+        if not checked(rel):
+            return left_out("table", match)
         opts = options(rest)
         path = csv_path(rel)
         if not path.exists():
@@ -172,12 +199,16 @@ def fill(report, check=False):
             return f"{start}_(not generated yet: run `./qsddre reproduce` to produce `{rel}`)_\n{end}"
         new = markdown_table(path, opts)
         rounding = set(filter(None, opts.get("rounding", "").split(",")))
-        if not opts["host"] and not tables_agree(old, new, rounding):
-            differences.append(f"{report}: table {rel} {rest.strip()}")
+        if not opts["host"]:
+            compared.append(experiment_of(rel))
+            if not tables_agree(old, new, rounding):
+                differences.append(f"{report}: table {rel} {rest.strip()}")
         return start + new + end
 
     def replace_value(match):
         start, rel, rest, old, end = match.groups()
+        if not checked(rel):
+            return left_out("value", match)
         opts = options(rest)
         path = csv_path(rel)
         if not path.exists():
@@ -190,16 +221,18 @@ def fill(report, check=False):
             missing.append(f"{rel} ({rest.strip()}): {why}")
             return f"{start}_(unresolved: {why})_{end}"
         agrees = within_a_decade(old, value) if opts["rounding_value"] else value == old
-        if not opts["host"] and not agrees:
-            differences.append(f"{report}: value {rel} {rest.strip()}: committed {old!r}, measured {value!r}")
+        if not opts["host"]:
+            compared.append(experiment_of(rel))
+            if not agrees:
+                differences.append(f"{report}: value {rel} {rest.strip()}: committed {old!r}, measured {value!r}")
         return start + value + end
 
     new = VALUE.sub(replace_value, BLOCK.sub(replace, text))
-    return new, missing, differences
+    return new, missing, differences, unchecked, compared
 
 
 def main():
-    global RESULTS
+    global RESULTS, ONLY
     args = sys.argv[1:]
     out_dir, check, reports = None, False, []
     while args:
@@ -210,17 +243,25 @@ def main():
             RESULTS = pathlib.Path(args.pop(0)).resolve()
         elif a == "--check":
             check = True
+        elif a == "--only" and args:
+            ONLY = set(filter(None, args.pop(0).split(",")))
         elif a.startswith("-"):
             sys.exit(f"fill_report: unknown option {a!r}\n{__doc__}")
         else:
             reports.append(pathlib.Path(a))
     if not reports:
         sys.exit(__doc__)
-    missing, differences = [], []
+    if ONLY is not None and (not check or not ONLY):
+        print("fill_report: --only takes a comma-separated list of experiments and needs --check (a report "
+              "filled from some experiments only would be half stale)", file=sys.stderr)
+        sys.exit(2)
+    missing, differences, unchecked, compared = [], [], [], []
     for report in reports:
-        new, m, d = fill(report)
+        new, m, d, u, c = fill(report)
         missing += m
         differences += d
+        unchecked += u
+        compared += c
         if check:
             continue
         if out_dir is None:
@@ -234,12 +275,20 @@ def main():
             print(f"fill_report: wrote {target}", file=sys.stderr)
     for m in missing:
         print(f"fill_report: missing {m}", file=sys.stderr)
+    nothing_compared = sorted(ONLY - set(compared)) if ONLY is not None else []
     if check:
+        for u in unchecked:
+            print(f"fill_report: not checked (--only {','.join(sorted(ONLY))}): {u}", file=sys.stderr)
+        for e in nothing_compared:
+            print(f"fill_report: --only {e}: no block or value of the report that is compared reads "
+                  f"results/{e}/", file=sys.stderr)
         for d in differences:
             print(f"fill_report: differs from the committed report: {d}", file=sys.stderr)
-        if not differences:
-            print("fill_report: every compared table and value equals the committed report", file=sys.stderr)
-    sys.exit(1 if missing or (check and differences) else 0)
+        if not differences and not nothing_compared:
+            scope = f" of {', '.join(sorted(ONLY))}" if ONLY is not None else ""
+            print(f"fill_report: every compared table and value{scope} ({len(compared)}) equals the committed report"
+                  + (f"; {len(unchecked)} of other experiments not checked" if unchecked else ""), file=sys.stderr)
+    sys.exit(1 if missing or (check and (differences or nothing_compared)) else 0)
 
 
 if __name__ == "__main__":

@@ -3,8 +3,9 @@
 alone; --check compares every block and value not marked `host` with the
 report's text (exit 1 naming the difference); a `host` block keeps its text
 when its CSV is missing and is never compared; --results reads the CSVs from
-another directory; `rounding` figures are compared to within a factor of 10.
-Each case on a scratch report with hand-written CSVs."""
+another directory; `rounding` figures are compared to within a factor of 10;
+--only EXP compares only what reads results/EXP/ and lists the rest as not
+checked (never as agreeing). Each case on a scratch report with hand-written CSVs."""
 import pathlib
 import subprocess
 import sys
@@ -93,6 +94,37 @@ def main():
             report.write_text(rounding_report.format(tag=tag, drift=drift, steps=steps, value=value))
             r = run("--results", scratch / "results", "--check", report)
             check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
+
+        # --only: the named experiment's blocks and values are compared, those
+        # of another experiment (stale text, no CSV: it was not re-run) are
+        # listed as not checked and never counted as agreeing.
+        only_report = (
+            "<!-- BEGIN csv results/{tag}/t.csv columns=name,error_mm -->\n{table}<!-- END -->\n"
+            "b <!-- value results/{tag}/t.csv column=error_mm where=name:b -->{value}<!-- /value -->\n"
+            "<!-- BEGIN csv results/{tag}_other/t.csv -->\nstale\n<!-- END -->\n"
+            "stale <!-- value results/{tag}_other/t.csv column=x -->?<!-- /value -->\n"
+        )
+        for table, value, only, exit_code, why in [
+            (FILLED_TABLE, "2.25", tag, 0, "the named experiment's figures equal, another's stale and not re-run"),
+            (FILLED_TABLE, "2.5", tag, 1, "a value of the named experiment differs"),
+            ("stale\n", "2.25", tag, 1, "a table of the named experiment differs"),
+            (FILLED_TABLE, "2.25", f"{tag},{tag}_absent", 1, "a named experiment that no block reads"),
+            (FILLED_TABLE, "2.25", f"{tag}_other", 1, "the named experiment's CSV is missing"),
+        ]:
+            report.write_text(only_report.format(tag=tag, table=table, value=value))
+            r = run("--results", scratch / "results", "--check", "--only", only, report)
+            check(r.returncode == exit_code, f"--check --only, {why}: exit {r.returncode}, want {exit_code}: {r.stderr}")
+            if exit_code == 0:
+                check(f"not checked (--only {tag}): {report}: table results/{tag}_other/t.csv" in r.stderr,
+                      "--only did not list the other experiment's table as not checked: " + r.stderr)
+                check(f"value results/{tag}_other/t.csv column=x" in r.stderr,
+                      "--only did not list the other experiment's value as not checked")
+                check("(2) equals the committed report; 2 of other experiments not checked" in r.stderr,
+                      "--only did not count what it compared and what it left out: " + r.stderr)
+        r = run("--results", scratch / "results", "--only", tag, report)
+        check(r.returncode == 2 and "needs --check" in r.stderr, f"--only without --check: exit {r.returncode}")
+        check(report.read_text() == only_report.format(tag=tag, table=FILLED_TABLE, value="2.25"),
+              "--only without --check wrote the report")
 
         r = run("--bogus", report)
         check(r.returncode != 0 and "unknown option" in r.stderr, "an unknown option was accepted")
