@@ -9,6 +9,7 @@
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/dense/small_least_squares.hpp"
 #include "solvers/riccati/dense/small_product.hpp"
+#include "solvers/riccati/dense/symmetric_indefinite_inverse.hpp"
 
 namespace qsddre::riccati {
 
@@ -32,14 +33,66 @@ constexpr double kFastExtractionResidual = 1e-13;
 
 }  // namespace
 
-// M, N, K of Z^2 - I from the Hamiltonian part E, F, G of Z; returns
-// ||Z^2 - I||_1 (column sums of [[M, N], [K, M^T]]).
+// E, F, G: the Hamiltonian part of Z = [[E, F], [G, -E^T]] (F, G symmetric).
 template <int N>
-double SignFunctionCare<N>::square_minus_identity() {
+void SignFunctionCare<N>::read_hamiltonian_blocks() {
   const auto n = E_.rows();
   E_ = 0.5 * (Z_.topLeftCorner(n, n) - Z_.bottomRightCorner(n, n).transpose());
   F_ = 0.5 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
   G_ = 0.5 * (Z_.bottomLeftCorner(n, n) + Z_.bottomLeftCorner(n, n).transpose());
+}
+
+// One scaled Newton step Z <- (c Z + Z^-1 / c) / 2, c = |det Z|^(-1/2n)
+// (Byers' determinant scaling); sets change = ||Z_new - Z||_1.
+//
+// Fixed size (the quadrotor's 12 x 12): Gauss–Jordan on Z (small_inverse.hpp).
+// Dynamic size: Z^-1 = (J Z)^-1 J, since J Z = [[G, -E^T], [-E, -F]] is
+// symmetric: its inverse W = [[W11, W21^T], [W21, W22]] comes from the
+// Bunch–Kaufman LDL^T (symmetric_indefinite_inverse.hpp, half the flops) and
+// Z^-1 = [[-W21^T, W11], [-W22, W21]] is Hamiltonian by construction. Measured
+// (bench_riccati_core, kernel/inverse rows): the structured inverse is
+// 20-35 % faster than Eigen's LU inverse at 2n = 12..96, but 5-30 % slower
+// than the unrolled fixed-size Gauss–Jordan at 12 x 12, whose 2n^3 flops run
+// as full-width row updates while the triangle's n^3 run in short loops.
+template <int N>
+typename SignFunctionCare<N>::InverseSignal SignFunctionCare<N>::newton_step(double& change) {
+  const auto n = E_.rows();
+  const auto n2 = Z_.rows();
+  InverseSignal signal;
+  if constexpr (N == Eigen::Dynamic) {
+    read_hamiltonian_blocks();
+    inverse_.topLeftCorner(n, n) = G_;
+    inverse_.bottomLeftCorner(n, n) = -E_;
+    inverse_.topRightCorner(n, n) = -E_.transpose();
+    inverse_.bottomRightCorner(n, n) = -F_;
+    const SymmetricInverseReport inverse = invert_symmetric_indefinite(inverse_, symmetric_work_);
+    signal = {inverse.singular, inverse.eigenvalue_ratio(), inverse.log_abs_determinant};
+    if (signal.singular) return signal;
+    const double scale = std::exp(-signal.log_abs_determinant / static_cast<double>(n2));  // det Z = det(J Z)
+    const double a = 0.5 * scale, b = 0.5 / scale;
+    Z_next_.topLeftCorner(n, n) = a * E_ - b * inverse_.bottomLeftCorner(n, n).transpose();
+    Z_next_.topRightCorner(n, n) = a * F_ + b * inverse_.topLeftCorner(n, n);
+    Z_next_.bottomLeftCorner(n, n) = a * G_ - b * inverse_.bottomRightCorner(n, n);
+    Z_next_.bottomRightCorner(n, n) = -Z_next_.topLeftCorner(n, n).transpose();
+  } else {
+    Z_next_ = Z_;
+    const SmallInverseReport inverse = invert_in_place(Z_next_);  // Z_next_ = Z^-1
+    signal = {inverse.singular, inverse.pivot_ratio(), inverse.log_abs_determinant};
+    if (signal.singular) return signal;
+    const double scale = std::exp(-signal.log_abs_determinant / static_cast<double>(n2));
+    Z_next_ *= 0.5 / scale;
+    Z_next_ += (0.5 * scale) * Z_;
+  }
+  change = (Z_next_ - Z_).template lpNorm<1>();
+  Z_.swap(Z_next_);
+  return signal;
+}
+
+// M, N, K of Z^2 - I from the Hamiltonian part E, F, G of Z; returns
+// ||Z^2 - I||_1 (column sums of [[M, N], [K, M^T]]).
+template <int N>
+double SignFunctionCare<N>::square_minus_identity() {
+  read_hamiltonian_blocks();
   multiply(M_, E_, E_);
   multiply_add(M_, F_, G_);  // M = E^2 + F G - I
   M_.diagonal().array() -= 1.0;
@@ -47,6 +100,7 @@ double SignFunctionCare<N>::square_minus_identity() {
   N_ = product_ - product_.transpose();  // N = E F - F E^T
   multiply(product_, G_, E_);
   K_ = product_ - product_.transpose();  // K = G E - E^T G
+  const auto n = E_.rows();
   double norm = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
     norm = std::max(norm, M_.col(j).template lpNorm<1>() + K_.col(j).template lpNorm<1>());
@@ -81,7 +135,13 @@ double SignFunctionCare<N>::newton_schulz_step() {
 
 template <int N>
 bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions& options) {
-  const auto n2 = Z_.rows();
+  // Stopping rule of the Newton–Schulz phase: from an iterate with
+  // ||Z^2 - I||_1 = d, one step leaves Z^2 - I = -3/4 D^2 + D^3/4 (D = Z^2 - I),
+  // so its defect is at most 3/4 d^2 + d^3/4; once that bound is below the
+  // level at which Z^2 itself rounds (2n u ||Z||_1^2; the sign of a
+  // non-normal H has ||Z|| >> 1, 4e3 on the orientation subsystem), the step
+  // just taken is the last one that can change Z.
+  const double rounding_level = static_cast<double>(Z_.rows()) * kUnitRoundoff;
   bool final_step = false;
   double change = std::numeric_limits<double>::infinity();
   for (int k = 0; k < options.max_sign_iterations; ++k) {
@@ -92,23 +152,19 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     if (change <= kTryNewtonSchulz * z_norm) involution_defect = square_minus_identity();
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
       change = newton_schulz_step();
-    } else {  // scaled Newton: Z <- (c Z + Z^-1 / c) / 2
-      const SmallInverseReport inverse = invert_with_pivots(Z_, Z_next_, lu_);  // Z_next_ = Z^-1
-      const double pivot_ratio = inverse.pivot_ratio();
-      // Cheap singularity signal (pivot spread of U; the 1-norm rcond
+      const double d = involution_defect;
+      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level * z_norm * z_norm) return true;
+    } else {
+      const InverseSignal inverse = newton_step(change);
+      // Cheap singularity signal: the pivot spread of Gauss–Jordan, or the
+      // spread of |eigenvalue| over the blocks of the LDL^T's D (an rcond
       // estimate would cost as much as the inverse itself).
-      if (!(pivot_ratio > 1e2 * kUnitRoundoff)) {
+      if (inverse.singular || !(inverse.spread > 1e2 * kUnitRoundoff)) {
         report.status = CareStatus::HamiltonianImaginaryAxis;
-        report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot ratio " +
-                         format_number(pivot_ratio) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
+        report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot spread " +
+                         format_number(inverse.spread) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
         return false;
       }
-      // Determinant scaling c = |det Z|^(-1/2n) (Byers), from the pivots.
-      const double scale = std::exp(-inverse.log_abs_determinant / static_cast<double>(n2));
-      Z_next_ *= 0.5 / scale;
-      Z_next_ += (0.5 * scale) * Z_;
-      change = (Z_next_ - Z_).template lpNorm<1>();
-      Z_.swap(Z_next_);
     }
     if (!std::isfinite(change)) break;
     if (final_step) return true;
@@ -163,6 +219,7 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   const auto n = A.rows();
   Z_.resize(2 * n, 2 * n);
   Z_next_.resize(2 * n, 2 * n);
+  inverse_.resize(2 * n, 2 * n);
   for (MatN* block : {&E_, &F_, &G_, &M_, &N_, &K_, &product_}) block->resize(n, n);
   basis_.resize(2 * n, n);
   rhs_.resize(2 * n, n);

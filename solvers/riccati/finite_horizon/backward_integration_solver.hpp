@@ -64,6 +64,7 @@ class BackwardIntegrationSolver final : public FiniteHorizonRiccatiSolver<N, M> 
   /// backward-rk4 / backward-cvode.
   BackwardIntegrationSolver(BackwardIntegrator integrator, const RiccatiSolverOptions& options);
   [[nodiscard]] std::string_view name() const override;
+  void reset() override { coupling_.forget(); }  // S is formed afresh: a cold solve reuses nothing
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;

@@ -52,6 +52,7 @@ std::string_view ClosedFormRiccatiSolver<N, M>::name() const {
 template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::reset() {
   tracker_.reset();
+  coupling_.forget();
   cache_valid_ = false;
 }
 

@@ -24,7 +24,10 @@ class SteadyStateRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
   explicit SteadyStateRiccatiSolver(const RiccatiSolverOptions& options);
   [[nodiscard]] std::string_view name() const override { return "steady-state"; }
-  void reset() override { tracker_.reset(); }
+  void reset() override {
+    tracker_.reset();
+    coupling_.forget();
+  }
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;

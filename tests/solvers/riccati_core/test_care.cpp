@@ -328,7 +328,11 @@ TEST(CareSign, TopBlockAndLeastSquaresExtractionBothGiveTheTrueRoots) {
     const MatrixXd S = U * s.asDiagonal() * U.transpose();
     const MatrixXd Q = U * q.asDiagonal() * U.transpose();
     SignFunctionCare<Eigen::Dynamic> sign;
-    const auto report = sign.solve(A, S, Q, CareOptions{});
+    CareOptions options;
+    // X- is conditioned like 1 / s (below), so its residual is ~ u / s: at s = 1e-8
+    // that is above the default 1e-8 (measured 2e-9 .. 2.5e-8 depending on the rounding of W).
+    options.max_relative_residual = std::max(options.max_relative_residual, 1e2 * 2.2e-16 / weak_input);
+    const auto report = sign.solve(A, S, Q, options);
     ASSERT_TRUE(report.ok()) << weak_input << ": " << report.message;
     Eigen::Vector2d x_plus, x_minus;
     for (int i = 0; i < 2; ++i) {  // the roots without cancellation
