@@ -30,6 +30,11 @@ add_subdirectory(python)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.
+# The outside projects get this build's flags, the build type's included
+# (CMake's own RelWithDebInfo default, -O2 -g, made the sanitize preset's
+# plugin build the slowest test).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" QSDDRE_BUILD_TYPE_UPPER)
+set(QSDDRE_CONFIG_CXX_FLAGS "${CMAKE_CXX_FLAGS_${QSDDRE_BUILD_TYPE_UPPER}}")
 add_test(NAME consumer_package
   COMMAND ${CMAKE_COMMAND}
     -DQSDDRE_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -37,6 +42,7 @@ add_test(NAME consumer_package
     -DCONSUMER_BINARY_DIR=${PROJECT_BINARY_DIR}/consumer
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
+    "-DCXX_FLAGS_CONFIG=${QSDDRE_CONFIG_CXX_FLAGS}"
     -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
     "-DPYTHON_EXECUTABLE=$<$<BOOL:${QSDDRE_BUILD_PYTHON}>:${Python3_EXECUTABLE}>"
     -DPYTHON_INSTALL_DIR=${QSDDRE_PYTHON_INSTALL_DIR}
@@ -57,6 +63,7 @@ if(QSDDRE_BUILD_EXPERIMENTS)
       -DPLUGIN_BINARY_DIR=${PROJECT_BINARY_DIR}/plugin
       -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
       -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
+      "-DCXX_FLAGS_CONFIG=${QSDDRE_CONFIG_CXX_FLAGS}"
       -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_plugin_test.cmake)
   set_tests_properties(plugin_package PROPERTIES TIMEOUT 900)

@@ -1,5 +1,10 @@
 # Installs qsddre from the build tree into a private prefix, then configures,
 # builds and runs tests/consumer against it, as an outside project would.
+string(TOUPPER "${BUILD_TYPE}" build_type_upper)
+set(config_flags)
+if(build_type_upper)
+  set(config_flags "-DCMAKE_CXX_FLAGS_${build_type_upper}=${CXX_FLAGS_CONFIG}")
+endif()
 set(prefix ${CONSUMER_BINARY_DIR}/prefix)
 file(REMOVE_RECURSE ${CONSUMER_BINARY_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${QSDDRE_BINARY_DIR} --prefix ${prefix}
@@ -9,12 +14,12 @@ if(rc)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${CONSUMER_BINARY_DIR}/build
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
-  "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
+  "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" ${config_flags} "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
   RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer project failed (${rc})")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${CONSUMER_BINARY_DIR}/build RESULT_VARIABLE rc)
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${CONSUMER_BINARY_DIR}/build --parallel 2 RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "building the consumer project failed (${rc})")
 endif()
