@@ -17,6 +17,7 @@ option(QSDDRE_BUILD_EXPERIMENTS "Build the experiment binaries" ON)
 option(QSDDRE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(QSDDRE_SANITIZE "Built with ASan/UBSan (set by the sanitize preset): tests that replace the allocator are skipped" OFF)
 option(QSDDRE_BUILD_PYTHON "Build the qsddre Python package (pybind11; on in the release and debug presets)" OFF)
+option(QSDDRE_NATIVE "Compile everything for this machine's CPU (-march=native): not portable, and every consumer and plugin must then be built with the same flag (docs/architecture.md, Vector kernels)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -65,6 +66,21 @@ target_include_directories(qsddre_headers INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/qsddre>)
 target_link_libraries(qsddre_headers INTERFACE Eigen3::Eigen)
 target_compile_features(qsddre_headers INTERFACE cxx_std_20)
+# Eigen aligns fixed-size members to at most 16 bytes whatever the ISA flags
+# of the TU (its default follows them: 32 under -mavx2), so a type holding a
+# fixed-size Eigen matrix has one layout in the library, its consumers and
+# plugins (Eigen's documented use of EIGEN_MAX_ALIGN_BYTES; the
+# abi_layout_avx2 test). At the baseline ISA this is Eigen's default: nothing
+# changes. Eigen's heap allocator still follows the ISA flags, hence the rule
+# of docs/architecture.md, section 6: one set of ISA flags for everything.
+target_compile_definitions(qsddre_headers INTERFACE EIGEN_MAX_ALIGN_BYTES=16)
+# QSDDRE_NATIVE: -march=native on qsddre::headers, so it reaches every target
+# here and, through the installed package, every consumer and plugin (the ABI
+# rule: Eigen's alignment, hence the layout of the public types, follows the
+# ISA flags; one flag set for everything that shares those types).
+if(QSDDRE_NATIVE)
+  target_compile_options(qsddre_headers INTERFACE -march=native)
+endif()
 
 # qsddre_accept_plugins(TARGET): an executable that loads plugins
 # (solvers/common/plugin.hpp: dlopen'd shared libraries that register into its
@@ -108,7 +124,7 @@ install(TARGETS qsddre_headers qsddre_solvers qsddre_models qsddre_experiments q
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY solvers models experiments
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/qsddre
-  FILES_MATCHING PATTERN "*.hpp")
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inc")
 # What users run: the experiment binaries (experiments/apps), and next to
 # them the scenario and campaign files they read (<prefix>/share/qsddre/,
 # found relative to the installed binary) and the docs.

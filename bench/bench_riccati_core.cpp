@@ -21,6 +21,12 @@
 // adapter-overhead/{native,adapted} is a solver that returns K = F at each
 // size, so their difference is the adapter's own cost (copies and the second
 // validation).
+// Kernel sets (solvers/riccati/dense/kernels): kernels:<set>/... repeats the
+// hot rows with the baseline and the AVX2 + FMA kernels chosen explicitly, in
+// the same run (interleaved with --benchmark_enable_random_interleaving), and
+// kernels:<set>/{invert-12x12,multiply-6x6,expm-6x6} the kernels alone;
+// inline/multiply-6x6 is Eigen's inline lazy product (what a dispatched 6 x 6
+// product replaces: the price of its indirect call).
 // Counters: residual (diagnostics.relative_residual), error_estimate,
 // iterations (per call), fallbacks (per call), failures (per call).
 #include <benchmark/benchmark.h>
@@ -35,6 +41,10 @@
 #include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/care/extended_pencil_care.hpp"
+#include "solvers/riccati/dense/kernels/kernel_dispatch.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
+#include "solvers/riccati/exponential/matrix_exponential.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 #include "solvers/riccati/solver_registry.hpp"
@@ -312,6 +322,61 @@ void slicot_sb03md(benchmark::State& state, std::string which) {
   }
 }
 
+// Runs body(state, args...) with kernel set `set` active, then restores the
+// automatic choice.
+template <class Body, class... Args>
+void with_kernel_set(benchmark::State& state, rc::kernels::KernelSet set, Body body, Args... args) {
+  rc::kernels::set_kernel_set(set);
+  body(state, args...);
+  rc::kernels::set_kernel_set(rc::kernels::best_kernel_set());
+}
+
+// The sign iteration's matrix: the orientation subsystem's Hamiltonian at hover.
+Eigen::Matrix<double, 12, 12> orientation_hamiltonian() {
+  const auto p = qt::orientation_hover();
+  const Eigen::Matrix<double, 6, 6> S = p.B * p.R.llt().solve(p.B.transpose());
+  Eigen::Matrix<double, 12, 12> H;
+  H << p.A, -S, -p.Q, -p.A.transpose();
+  return H;
+}
+
+void invert_12x12(benchmark::State& state) {
+  const Eigen::Matrix<double, 12, 12> H = orientation_hamiltonian();
+  Eigen::Matrix<double, 12, 12> inverse;
+  for (auto _ : state) {
+    inverse = H;
+    benchmark::DoNotOptimize(rc::invert_in_place(inverse));
+    benchmark::DoNotOptimize(inverse.data());
+  }
+}
+
+// dispatched: rc::multiply (the kernel set's 6 x 6 product); else Eigen's
+// inline lazy product on the same operands.
+void multiply_6x6(benchmark::State& state, bool dispatched) {
+  const Eigen::Matrix<double, 12, 12> H = orientation_hamiltonian();
+  Eigen::Matrix<double, 6, 6> a = H.topLeftCorner<6, 6>(), b = H.topRightCorner<6, 6>(), c;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(a.data());
+    if (dispatched)
+      rc::multiply(c, a, b);
+    else
+      c.noalias() = a.lazyProduct(b);
+    benchmark::DoNotOptimize(c.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// exp(-Acl tau) of Eq. (21) at tau = 1 s: the orientation closed loop's scale.
+void expm_6x6(benchmark::State& state) {
+  const Eigen::Matrix<double, 12, 12> H = orientation_hamiltonian();
+  const Eigen::Matrix<double, 6, 6> M = H.topLeftCorner<6, 6>() + H.topRightCorner<6, 6>();
+  Eigen::Matrix<double, 6, 6> result;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rc::matrix_exponential<6>(M, 1.0, result));
+    benchmark::DoNotOptimize(result.data());
+  }
+}
+
 std::string tau_label(double tau) {
   std::ostringstream os;
   os << tau;
@@ -366,6 +431,23 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("care-driver/" + suffix).c_str(), care_driver, which);
     benchmark::RegisterBenchmark(("lyapunov-bartels-stewart/" + suffix).c_str(), lyapunov_bartels_stewart, which);
     benchmark::RegisterBenchmark(("slicot-sb03md/" + suffix).c_str(), slicot_sb03md, which);
+  }
+  benchmark::RegisterBenchmark("inline/multiply-6x6", multiply_6x6, false);
+  for (rc::kernels::KernelSet set : rc::kernels::supported_kernel_sets()) {
+    const std::string prefix = "kernels:" + std::string(rc::kernels::to_string(set)) + "/";
+    benchmark::RegisterBenchmark(
+        (prefix + "lyapunov-negative/orientation/warm/tau:1").c_str(),
+        with_kernel_set<decltype(&solver_warm_trajectory), std::string, double, rc::Verification>, set,
+        &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0, rc::Verification::Auto);
+    benchmark::RegisterBenchmark(
+        (prefix + "lyapunov-negative/translation/cold/tau:1").c_str(),
+        with_kernel_set<decltype(&solver_cold_fixed), std::string, rc::SubsystemProblem, double>, set,
+        &solver_cold_fixed, std::string("lyapunov-negative"), qt::translation_problem(), 1.0);
+    benchmark::RegisterBenchmark((prefix + "invert-12x12").c_str(), with_kernel_set<decltype(&invert_12x12)>, set,
+                                 &invert_12x12);
+    benchmark::RegisterBenchmark((prefix + "multiply-6x6").c_str(), with_kernel_set<decltype(&multiply_6x6), bool>, set,
+                                 &multiply_6x6, true);
+    benchmark::RegisterBenchmark((prefix + "expm-6x6").c_str(), with_kernel_set<decltype(&expm_6x6)>, set, &expm_6x6);
   }
   benchmark::RegisterBenchmark("care-newton/orientation/warm", care_newton_trajectory);
   for (const char* name : {"lyapunov-negative", "steady-state", "state-transition-stepped"})

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdio>
+#include <solvers/riccati/dense/kernels/kernel_dispatch.hpp>
 #include <solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp>
 
 // README-EXAMPLE-BEGIN (README.md shows this block; the readme_example test compares)
@@ -60,5 +61,32 @@ int main() {
   const double error = std::abs(result.K(0, 0) - k_exact);
   std::printf("consumer-euler: status %s, K = %.12g, exact %.12g, error %.3g\n",
               std::string(qr::to_string(result.status)).c_str(), result.K(0, 0), k_exact, error);
-  return (result.ok() && error < 1e-4) ? 0 : 1;
+  if (!result.ok() || error >= 1e-4) return 1;
+
+  // A fixed-size problem built here, with this project's flags (no ISA
+  // flag), solved by the library's lyapunov-negative with each kernel set
+  // (the AVX2 one is compiled into the library): the layout of
+  // SubsystemProblem and RiccatiResult<6> must agree across the boundary.
+  // Reference: this file's own explicit Euler on the same DRE.
+  qr::SubsystemProblem subsystem;
+  subsystem.A.setZero();
+  subsystem.A.topRightCorner<3, 3>().setIdentity();  // a double integrator per axis
+  subsystem.B.setZero();
+  subsystem.B.bottomRows<3>().setIdentity();
+  subsystem.Q.setIdentity();
+  subsystem.R.setIdentity();
+  subsystem.F.setIdentity();
+  qr::DynamicProblem dynamic{subsystem.A, subsystem.B, subsystem.Q, subsystem.R, subsystem.F};
+  const Eigen::MatrixXd K_euler = registry.create<qr::DynamicRiccatiSolver>("consumer-euler")->solve(dynamic, 1.0).K;
+  for (auto set : qr::kernels::supported_kernel_sets()) {
+    qr::kernels::set_kernel_set(set);
+    const auto fixed = registry.create<qr::SubsystemRiccatiSolver>("lyapunov-negative")->solve(subsystem, 1.0);
+    const double relative_error = (fixed.K - K_euler).norm() / K_euler.norm();
+    std::printf("lyapunov-negative with the %s kernels: status %s, ||K - K_euler|| / ||K|| = %.3g\n",
+                std::string(qr::kernels::to_string(set)).c_str(), std::string(qr::to_string(fixed.status)).c_str(),
+                relative_error);
+    // Euler's global error, h = 5e-6 times |K''| = O(1) here, is ~1e-5.
+    if (!fixed.ok() || !(relative_error < 1e-4)) return 1;
+  }
+  return 0;
 }

@@ -15,14 +15,12 @@ the committed digits, hence with each other.
              read their results (fill_report.py --only); every other block is
              listed as not checked. The solver study's full grid takes ~25 min
              in release (riccati_accuracy ~460 s, riccati_stress ~760 s,
-             closed_loop_matrix ~155 s), so CI re-checks only (CPU times
-             measured on a loaded 2-core host):
-               committed_numbers_solver_study (every preset): integrator_study,
-                 9.5 s in release, 124 s under the sanitize preset (ASan+UBSan
-                 -O1, 13x), whose figures equal the committed ones too;
-               committed_numbers_solver_study_carex (release only): carex_table
-                 (34 s in release, 32 s of it the n = 421 Example 4.4; at the
-                 sanitizers' ~13x, about 7 min) and carex_scipy (0.5 s).
+             closed_loop_matrix ~155 s), so CI re-checks only:
+               committed_numbers_solver_study (every preset): integrator_study
+                 (~10-15 s in release);
+               committed_numbers_solver_study_carex (release only):
+                 carex_table and carex_scipy (~35-50 s in release; carex_table's
+                 n = 421 example would take many minutes under the sanitizers).
              riccati_accuracy, riccati_stress and closed_loop_matrix are
              checked only by a full `./qsddre reproduce`.
 

@@ -23,6 +23,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+
+#include "solvers/riccati/dense/kernels/kernel_dispatch.hpp"
 
 namespace qsddre::riccati {
 
@@ -70,39 +73,35 @@ class PivotRecord {
   long exponent_sum_ = 0;
 };
 
-// Gauss–Jordan on row-major storage: the row interchanges, the pivot-row
-// scaling and the rank-1 updates all run along contiguous rows (on the
-// column-major 12 x 12 the strided row scaling alone was 5% of a sign solve).
+// The elimination itself is small_kernels_body.inc's (raw row-major storage,
+// the rank-1 updates along contiguous rows), at 6 x 6 and 12 x 12 through the
+// runtime-dispatched kernel set (kernel_dispatch.hpp), at other fixed sizes
+// inline from the same body, compiled with the caller's flags.
+namespace inline_kernels {
+#include "solvers/riccati/dense/kernels/small_kernels_body.inc"
+}  // namespace inline_kernels
+
+// The report of an elimination that stopped after pivots [0, count) were
+// accepted (count == kN) or at the unusable pivots[count].
+template <int kN>
+SmallInverseReport report_of_pivots(const double* pivots, int count) {
+  PivotRecord record;
+  for (int k = 0; k < count; ++k) record.add(pivots[k]);
+  if (count < kN) record.add(pivots[count]);
+  return record.report();
+}
+
 template <int kN>
 SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen::RowMajor>& a) {
-  using Column = Eigen::Matrix<double, kN, 1>;
-  using Row = Eigen::Matrix<double, 1, kN>;
-  PivotRecord pivots;
-  int row_of_pivot[kN];
-  for (int k = 0; k < kN; ++k) {
-    int p = k;
-    a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
-    p += k;
-    row_of_pivot[k] = p;
-    if (p != k) a.row(k).swap(a.row(p));
-    const double pivot = a(k, k);
-    if (!pivots.add(pivot)) return pivots.report();
-    // Row k becomes the pivot row of the inverse; every other row loses its
-    // multiple of it (column k turns into the k-th column of the inverse).
-    a(k, k) = 1.0;
-    a.row(k) /= pivot;
-    Column multipliers = a.col(k);
-    multipliers(k) = 0.0;
-    const double pivot_entry = a(k, k);
-    a.col(k).setZero();
-    a(k, k) = pivot_entry;
-    const Row pivot_row = a.row(k);
-    a.noalias() -= multipliers * pivot_row;
-  }
-  // Undo the row interchanges as column interchanges, last first.
-  for (int k = kN - 1; k >= 0; --k)
-    if (row_of_pivot[k] != k) a.col(k).swap(a.col(row_of_pivot[k]));
-  return pivots.report();
+  double pivots[kN];
+  int count = 0;
+  if constexpr (kN == 6)
+    count = kernels::active_kernels().invert_row_major_6(a.data(), pivots);
+  else if constexpr (kN == 12)
+    count = kernels::active_kernels().invert_row_major_12(a.data(), pivots);
+  else
+    count = inline_kernels::invert_row_major<kN>(a.data(), pivots);
+  return report_of_pivots<kN>(pivots, count);
 }
 }  // namespace detail
 
@@ -126,40 +125,30 @@ SmallInverseReport invert_in_place(Mat& a) {
 template <class Mat, class Rhs>
 SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
   constexpr int kN = Mat::RowsAtCompileTime;
+  constexpr int kRhs = Rhs::ColsAtCompileTime;
   static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
-  static_assert(Rhs::RowsAtCompileTime == kN && Rhs::ColsAtCompileTime != Eigen::Dynamic,
+  static_assert(Rhs::RowsAtCompileTime == kN && kRhs != Eigen::Dynamic,
                 "fixed-size right-hand side with a's row count");
-  using Column = Eigen::Matrix<double, kN, 1>;
-  using RowTail = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kN>;  // no allocation
-  detail::PivotRecord pivots;
-  for (int k = 0; k < kN; ++k) {
-    int p = k;
-    a.col(k).tail(kN - k).cwiseAbs().maxCoeff(&p);
-    p += k;
-    if (p != k) {
-      a.row(k).swap(a.row(p));
-      b.row(k).swap(b.row(p));
-    }
-    const double pivot = a(k, k);
-    if (!pivots.add(pivot)) return pivots.report();
-    // Normalise pivot row k, then remove its multiples from every other row.
-    // Column k of a becomes e_k and columns < k are already zero in row k, so
-    // only columns > k of a are updated (a ends as the identity only there:
-    // the caller's a is workspace). Multiplying by the reciprocal, as LAPACK's
-    // dgetf2 does: one rounding more than a division, so the pivots agree with
-    // invert_in_place's to rounding.
-    const double inverse_pivot = 1.0 / pivot;
-    const int right = kN - 1 - k;
-    a.row(k).tail(right) *= inverse_pivot;
-    b.row(k) *= inverse_pivot;
-    Column multipliers = a.col(k);
-    multipliers(k) = 0.0;
-    const RowTail pivot_row = a.row(k).tail(right);
-    const Eigen::Matrix<double, 1, Rhs::ColsAtCompileTime> pivot_row_b = b.row(k);
-    a.rightCols(right).noalias() -= multipliers * pivot_row;
-    b.noalias() -= multipliers * pivot_row_b;
+  double pivots[kN];
+  const auto eliminate = [&pivots](double* a_data, double* b_data) {
+    if constexpr (kN == 6 && kRhs == 6)
+      return kernels::active_kernels().solve_column_major_6(a_data, b_data, pivots);
+    else
+      return detail::inline_kernels::solve_column_major<kN, kRhs>(a_data, b_data, pivots);
+  };
+  using ColumnMajorA = Eigen::Matrix<double, kN, kN>;
+  using ColumnMajorB = Eigen::Matrix<double, kN, kRhs>;
+  int count = 0;
+  if constexpr (std::is_same_v<Mat, ColumnMajorA> && std::is_same_v<Rhs, ColumnMajorB>) {
+    count = eliminate(a.data(), b.data());
+  } else {  // the kernels' storage (contiguous, column-major) through copies
+    ColumnMajorA a_work = a;
+    ColumnMajorB b_work = b;
+    count = eliminate(a_work.data(), b_work.data());
+    a = a_work;
+    b = b_work;
   }
-  return pivots.report();
+  return detail::report_of_pivots<kN>(pivots, count);
 }
 
 /// inverse = a^-1, with the pivots of a's LU (partial pivoting). lu is the

@@ -5,6 +5,10 @@
 // cache-blocked GEMM kernel, which spends more on packing than on arithmetic;
 // the coefficient-based lazy product is ~3x faster there (measured in the
 // sign-function CARE). Dynamic sizes keep the cache-blocked kernel.
+// The runtime-dispatched 6 x 6 product (dense/kernels/kernel_dispatch.hpp) is
+// not used here: its indirect call costs what AVX2 saves at this size
+// (bench_riccati_core kernels:<set>/multiply-6x6 against inline/multiply-6x6:
+// 21.2 ns AVX2 + FMA, 22.4 ns baseline, 21.0 ns inline; bench/README.md).
 
 #include <Eigen/Core>
 

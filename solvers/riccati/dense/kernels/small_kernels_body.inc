@@ -1,0 +1,194 @@
+// The small fixed-size kernels of the per-step hot path on raw storage: one
+// source body, compiled once per instruction set (kernels_baseline.cpp,
+// kernels_avx2_fma.cpp, each inside its own namespace) and, for the fixed
+// sizes that have no entry point, inline by small_inverse.hpp.
+//
+// Rules that keep the AVX2 object from leaking into baseline code (the ABI
+// note in docs/architecture.md, section "Vector kernels"): no #include here,
+// no Eigen, no standard-library call (only compiler builtins), every helper
+// in an unnamed namespace (internal linkage: no weak or COMDAT symbol another
+// object could resolve to), entry points only in the includer's namespace.
+//
+// The arithmetic is that of the Eigen versions these replaced, operation for
+// operation (same pivots, same order of updates), so the baseline build
+// rounds exactly as before; the AVX2 + FMA build differs only where a
+// multiply-add is fused.
+
+namespace {
+
+// PivotRecord's test (small_inverse.hpp): a zero, infinite or NaN pivot stops
+// the elimination. NaN fails both comparisons.
+inline bool usable_pivot(double pivot) {
+  const double magnitude = __builtin_fabs(pivot);
+  return magnitude > 0.0 && magnitude <= 1.7976931348623157e308;
+}
+
+inline void swap_entries(double& x, double& y) {
+  const double t = x;
+  x = y;
+  y = t;
+}
+
+// The first row i >= k of largest |column(i)| (partial pivoting; the first
+// of equal candidates, as Eigen's maxCoeff); entry(i) reads column k's row i.
+template <int kN, int kRowStride, int kColumnStride>
+inline int pivot_row_index(const double* a, int k) {
+  int p = k;
+  double largest = __builtin_fabs(a[k * kRowStride + k * kColumnStride]);
+  for (int i = k + 1; i < kN; ++i) {
+    const double candidate = __builtin_fabs(a[i * kRowStride + k * kColumnStride]);
+    if (candidate > largest) {
+      largest = candidate;
+      p = i;
+    }
+  }
+  return p;
+}
+
+// GCC / Clang vector extensions: kWidth doubles per vector, 4 where the
+// includer is compiled for AVX (kernels_avx2_fma.cpp), else 2 (SSE2). Loads
+// and stores go through __builtin_memcpy (no alignment assumed), vectors
+// never cross a function boundary by value (no -Wpsabi: an AVX vector
+// argument would change the calling convention in the baseline object).
+#if defined(__AVX__)
+constexpr int kWidth = 4;
+typedef double Vector __attribute__((vector_size(32)));
+#else
+constexpr int kWidth = 2;
+typedef double Vector __attribute__((vector_size(16)));
+#endif
+inline void load(Vector& v, const double* p) {
+  __builtin_memcpy(&v, p, sizeof v);
+}
+inline void store(double* p, const Vector& v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+
+// a <- a^-1 for a row-major kN x kN a by Gauss–Jordan with partial (row)
+// pivoting. pivots[k] receives the k-th pivot (that of LU with partial
+// pivoting). Returns kN, or the index k of the first unusable pivot (a is then
+// partly overwritten).
+//
+// Per pivot k: row k becomes q = row_k / pivot with q_k = 1 / pivot (the
+// pivot row of the inverse), and every other row i loses m_i q, m_i = a(i, k),
+// its entry k becoming -m_i / pivot (column k turns into the k-th column of
+// the inverse). Whole vectors only (entry k by a lane mask, not a scalar
+// store): a vector load of memory just written by scalar stores cannot be
+// forwarded from the store buffer and stalls (~12 cycles a row, measured:
+// the scalar form ran 1.6x slower under AVX2). Each entry gets the
+// operations of the scalar form in the same order, so the results are the
+// same to the bit.
+template <int kN>
+int invert_row_major(double* a, double* pivots) {
+  constexpr int kWidthHere = kN % kWidth == 0 ? kWidth : 1;
+  int row_of_pivot[kN];
+  for (int k = 0; k < kN; ++k) {
+    const int p = pivot_row_index<kN, kN, 1>(a, k);
+    row_of_pivot[k] = p;
+    if (p != k)
+      for (int j = 0; j < kN; ++j) swap_entries(a[k * kN + j], a[p * kN + j]);
+    const double pivot = a[k * kN + k];
+    pivots[k] = pivot;
+    if (!usable_pivot(pivot)) return k;
+    const double inverse_pivot = 1.0 / pivot;
+    double* pivot_row = a + k * kN;
+    if constexpr (kWidthHere == kWidth) {
+      constexpr int kVectors = kN / kWidth;
+      Vector q[kVectors], lane[kVectors];
+      for (int c = 0; c < kVectors; ++c)
+        for (int l = 0; l < kWidth; ++l) lane[c][l] = c * kWidth + l;
+      const double column = k;
+      for (int c = 0; c < kVectors; ++c) {
+        load(q[c], pivot_row + c * kWidth);
+        q[c] /= pivot;
+        q[c] = lane[c] == column ? Vector{} + inverse_pivot : q[c];
+      }
+      for (int i = 0; i < kN; ++i) {
+        if (i == k) continue;
+        double* row = a + i * kN;
+        const double multiplier = row[k];
+        const Vector entry_k = Vector{} - multiplier * inverse_pivot;
+        for (int c = 0; c < kVectors; ++c) {
+          Vector updated;
+          load(updated, row + c * kWidth);
+          updated -= multiplier * q[c];
+          updated = lane[c] == column ? entry_k : updated;
+          store(row + c * kWidth, updated);
+        }
+      }
+      for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kWidth, q[c]);
+    } else {  // sizes that are no whole number of vectors: the same operations, entry by entry
+      pivot_row[k] = 1.0;
+      for (int j = 0; j < kN; ++j) pivot_row[j] /= pivot;
+      for (int i = 0; i < kN; ++i) {
+        if (i == k) continue;
+        double* row = a + i * kN;
+        const double multiplier = row[k];
+        row[k] = 0.0;
+        for (int j = 0; j < kN; ++j) row[j] -= multiplier * pivot_row[j];
+      }
+    }
+  }
+  // Undo the row interchanges as column interchanges, last first.
+  for (int k = kN - 1; k >= 0; --k)
+    if (row_of_pivot[k] != k)
+      for (int i = 0; i < kN; ++i) swap_entries(a[i * kN + k], a[i * kN + row_of_pivot[k]]);
+  return kN;
+}
+
+// b <- a^-1 b for column-major a (kN x kN, destroyed: workspace) and b
+// (kN x kRhs), by Gauss–Jordan with partial pivoting on [a | b]; pivots and
+// return value as invert_row_major. The pivot row is scaled by the reciprocal
+// (as LAPACK's dgetf2), and only the columns of a right of the pivot are
+// updated (a ends as the identity only there).
+template <int kN, int kRhs>
+int solve_column_major(double* a, double* b, double* pivots) {
+  for (int k = 0; k < kN; ++k) {
+    const int p = pivot_row_index<kN, 1, kN>(a, k);
+    if (p != k) {
+      for (int j = 0; j < kN; ++j) swap_entries(a[j * kN + k], a[j * kN + p]);
+      for (int j = 0; j < kRhs; ++j) swap_entries(b[j * kN + k], b[j * kN + p]);
+    }
+    const double pivot = a[k * kN + k];
+    pivots[k] = pivot;
+    if (!usable_pivot(pivot)) return k;
+    const double inverse_pivot = 1.0 / pivot;
+    for (int j = k + 1; j < kN; ++j) a[j * kN + k] *= inverse_pivot;
+    for (int j = 0; j < kRhs; ++j) b[j * kN + k] *= inverse_pivot;
+    double multipliers[kN];
+    for (int i = 0; i < kN; ++i) multipliers[i] = a[k * kN + i];
+    multipliers[k] = 0.0;
+    for (int j = k + 1; j < kN; ++j) {
+      const double pivot_row_entry = a[j * kN + k];
+      for (int i = 0; i < kN; ++i) a[j * kN + i] -= multipliers[i] * pivot_row_entry;
+    }
+    for (int j = 0; j < kRhs; ++j) {
+      const double pivot_row_entry = b[j * kN + k];
+      for (int i = 0; i < kN; ++i) b[j * kN + i] -= multipliers[i] * pivot_row_entry;
+    }
+  }
+  return kN;
+}
+
+// dst (+|-)= a b for column-major kN x kN matrices (no aliasing), each entry
+// the sum over k in ascending order (Eigen's coefficient-based product), then
+// added to or subtracted from dst. accumulate: 0 set, +1 add, -1 subtract.
+template <int kN, int kAccumulate>
+void multiply_column_major(double* dst, const double* a, const double* b) {
+  for (int j = 0; j < kN; ++j) {
+    double column[kN];
+    for (int i = 0; i < kN; ++i) column[i] = a[i] * b[j * kN];
+    for (int k = 1; k < kN; ++k)
+      for (int i = 0; i < kN; ++i) column[i] += a[k * kN + i] * b[j * kN + k];
+    for (int i = 0; i < kN; ++i) {
+      if constexpr (kAccumulate == 0)
+        dst[j * kN + i] = column[i];
+      else if constexpr (kAccumulate > 0)
+        dst[j * kN + i] += column[i];
+      else
+        dst[j * kN + i] -= column[i];
+    }
+  }
+}
+
+}  // namespace
