@@ -20,7 +20,7 @@ qsddre_add_bench(bench_plant SOURCES bench_plant.cpp LIBS qsddre::experiments)
 # same inputs for the ratio (bench/README.md).
 find_library(QSDDRE_BENCH_SLICOT_LIBRARY NAMES libslicot.a slicot REQUIRED)
 find_package(BLAS REQUIRED)
-qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp bench_riccati_peer_step.cpp bench_small_inverse.cpp
+qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp bench_riccati_peer_step.cpp
   LIBS qsddre_test_support ${QSDDRE_BENCH_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_bench(bench_integrators SOURCES bench_integrators.cpp LIBS qsddre_test_support)
 qsddre_add_bench(bench_matrix_exponential SOURCES bench_matrix_exponential.cpp LIBS qsddre_test_support)

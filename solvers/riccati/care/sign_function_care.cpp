@@ -9,7 +9,6 @@
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/dense/small_least_squares.hpp"
 #include "solvers/riccati/dense/small_product.hpp"
-#include "solvers/riccati/dense/symmetric_indefinite_inverse.hpp"
 
 namespace qsddre::riccati {
 
@@ -43,49 +42,23 @@ void SignFunctionCare<N>::read_hamiltonian_blocks() {
 }
 
 // One scaled Newton step Z <- (c Z + Z^-1 / c) / 2, c = |det Z|^(-1/2n)
-// (Byers' determinant scaling); sets change = ||Z_new - Z||_1.
-//
-// Fixed size (the quadrotor's 12 x 12): Gauss–Jordan on Z (small_inverse.hpp).
-// Dynamic size: Z^-1 = (J Z)^-1 J, since J Z = [[G, -E^T], [-E, -F]] is
-// symmetric: its inverse W = [[W11, W21^T], [W21, W22]] comes from the
-// Bunch–Kaufman LDL^T (symmetric_indefinite_inverse.hpp, half the flops) and
-// Z^-1 = [[-W21^T, W11], [-W22, W21]] is Hamiltonian by construction. Measured
-// (bench_riccati_core, kernel/inverse rows): the structured inverse is
-// 20-35 % faster than Eigen's LU inverse at 2n = 12..96, but 5-30 % slower
-// than the unrolled fixed-size Gauss–Jordan at 12 x 12, whose 2n^3 flops run
-// as full-width row updates while the triangle's n^3 run in short loops.
+// (Byers' determinant scaling, from the pivots); sets change = ||Z_new - Z||_1.
+// Gauss–Jordan at fixed size, Eigen's LU at dynamic size (small_inverse.hpp).
+// A structured step was measured and not kept: Z^-1 = (J Z)^-1 J with the
+// symmetric J Z inverted by a Bunch–Kaufman LDL^T (half the flops) was slower
+// than the unrolled Gauss–Jordan at 12 x 12, 20-35 % faster than the LU at
+// 2n = 12..96, but its roots were 100-280x less accurate on the stress
+// family's lightly damped problems (1e-14 -> 2e-12 against the oracle).
 template <int N>
-typename SignFunctionCare<N>::InverseSignal SignFunctionCare<N>::newton_step(double& change) {
-  const auto n = E_.rows();
-  const auto n2 = Z_.rows();
-  InverseSignal signal;
-  if constexpr (N == Eigen::Dynamic) {
-    read_hamiltonian_blocks();
-    inverse_.topLeftCorner(n, n) = G_;
-    inverse_.bottomLeftCorner(n, n) = -E_;
-    inverse_.topRightCorner(n, n) = -E_.transpose();
-    inverse_.bottomRightCorner(n, n) = -F_;
-    const SymmetricInverseReport inverse = invert_symmetric_indefinite(inverse_, symmetric_work_);
-    signal = {inverse.singular, inverse.eigenvalue_ratio(), inverse.log_abs_determinant};
-    if (signal.singular) return signal;
-    const double scale = std::exp(-signal.log_abs_determinant / static_cast<double>(n2));  // det Z = det(J Z)
-    const double a = 0.5 * scale, b = 0.5 / scale;
-    Z_next_.topLeftCorner(n, n) = a * E_ - b * inverse_.bottomLeftCorner(n, n).transpose();
-    Z_next_.topRightCorner(n, n) = a * F_ + b * inverse_.topLeftCorner(n, n);
-    Z_next_.bottomLeftCorner(n, n) = a * G_ - b * inverse_.bottomRightCorner(n, n);
-    Z_next_.bottomRightCorner(n, n) = -Z_next_.topLeftCorner(n, n).transpose();
-  } else {
-    Z_next_ = Z_;
-    const SmallInverseReport inverse = invert_in_place(Z_next_);  // Z_next_ = Z^-1
-    signal = {inverse.singular, inverse.pivot_ratio(), inverse.log_abs_determinant};
-    if (signal.singular) return signal;
-    const double scale = std::exp(-signal.log_abs_determinant / static_cast<double>(n2));
-    Z_next_ *= 0.5 / scale;
-    Z_next_ += (0.5 * scale) * Z_;
-  }
+SmallInverseReport SignFunctionCare<N>::newton_step(double& change) {
+  const SmallInverseReport inverse = invert_with_pivots(Z_, Z_next_, lu_);  // Z_next_ = Z^-1
+  if (inverse.singular) return inverse;
+  const double scale = std::exp(-inverse.log_abs_determinant / static_cast<double>(Z_.rows()));
+  Z_next_ *= 0.5 / scale;
+  Z_next_ += (0.5 * scale) * Z_;
   change = (Z_next_ - Z_).template lpNorm<1>();
   Z_.swap(Z_next_);
-  return signal;
+  return inverse;
 }
 
 // M, N, K of Z^2 - I from the Hamiltonian part E, F, G of Z; returns
@@ -137,10 +110,14 @@ template <int N>
 bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions& options) {
   // Stopping rule of the Newton–Schulz phase: from an iterate with
   // ||Z^2 - I||_1 = d, one step leaves Z^2 - I = -3/4 D^2 + D^3/4 (D = Z^2 - I),
-  // so its defect is at most 3/4 d^2 + d^3/4; once that bound is below the
-  // level at which Z^2 itself rounds (2n u ||Z||_1^2; the sign of a
-  // non-normal H has ||Z|| >> 1, 4e3 on the orientation subsystem), the step
-  // just taken is the last one that can change Z.
+  // so its defect is at most 3/4 d^2 + d^3/4; once that bound is at rounding
+  // level (2n u), the step just taken is the last one that can change Z.
+  // Measured: translation 4 -> 3 steps, orientation unchanged (6). A level
+  // relative to ||Z||^2 (the worst-case rounding of Z^2) would save the
+  // orientation's last step too, but it is not a floor the iteration must
+  // reach: the sign of a non-normal H has ||Z|| >> 1 (4e3 on the orientation
+  // subsystem, so 2n u ||Z||^2 = 5e-8), and stopping there leaves defects far
+  // above what the iteration attains (4e-14 on the orientation subsystem).
   const double rounding_level = static_cast<double>(Z_.rows()) * kUnitRoundoff;
   bool final_step = false;
   double change = std::numeric_limits<double>::infinity();
@@ -153,16 +130,16 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
       change = newton_schulz_step();
       const double d = involution_defect;
-      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level * z_norm * z_norm) return true;
+      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) return true;
     } else {
-      const InverseSignal inverse = newton_step(change);
-      // Cheap singularity signal: the pivot spread of Gauss–Jordan, or the
-      // spread of |eigenvalue| over the blocks of the LDL^T's D (an rcond
+      const SmallInverseReport inverse = newton_step(change);
+      const double pivot_ratio = inverse.pivot_ratio();
+      // Cheap singularity signal (pivot spread of U; the 1-norm rcond
       // estimate would cost as much as the inverse itself).
-      if (inverse.singular || !(inverse.spread > 1e2 * kUnitRoundoff)) {
+      if (inverse.singular || !(pivot_ratio > 1e2 * kUnitRoundoff)) {
         report.status = CareStatus::HamiltonianImaginaryAxis;
-        report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot spread " +
-                         format_number(inverse.spread) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
+        report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot ratio " +
+                         format_number(pivot_ratio) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
         return false;
       }
     }
@@ -219,7 +196,6 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   const auto n = A.rows();
   Z_.resize(2 * n, 2 * n);
   Z_next_.resize(2 * n, 2 * n);
-  inverse_.resize(2 * n, 2 * n);
   for (MatN* block : {&E_, &F_, &G_, &M_, &N_, &K_, &product_}) block->resize(n, n);
   basis_.resize(2 * n, n);
   rhs_.resize(2 * n, n);

@@ -31,12 +31,9 @@
 // K = GE - (GE)^T needs 4 block products instead of 8, and the Hamiltonian
 // update Z (Z^2 - I) 6 instead of 8; reading E, F, G as the Hamiltonian part
 // of Z also removes the rounding-level departure from structure left by the
-// Newton steps' inverses. At dynamic size the Newton steps themselves keep
-// the structure: Z^-1 = (J Z)^-1 J with J Z symmetric, inverted by a
-// Bunch–Kaufman LDL^T (sign_function_care.cpp, newton_step). The iteration
-// stops after the Newton–Schulz step whose predicted defect (3/4 d^2 + d^3/4
-// from the defect d before it) is below the rounding level of Z^2, instead
-// of taking one more step to see the update vanish.
+// Newton steps' inverses. The iteration stops after the Newton–Schulz step
+// whose predicted defect (3/4 d^2 + d^3/4 from the defect d before it) is at
+// rounding level, instead of taking one more step to see the update vanish.
 //
 // Why it is here: the closed form of Section 5 needs K_ss and the
 // solution E of Eq. (22); with both roots, E = (K_other - K_ss)^-1 exactly
@@ -44,7 +41,7 @@
 // D = K_other - K_ss, Acl = A - S K_ss; multiply by D^-1 on both sides), so one
 // sign function replaces the ordered 12 x 12 Schur form, the Schur form of
 // Acl and the Lyapunov solve. On the quadrotor subsystems it takes 3
-// (translation) and 5 (orientation) steps, of which 2 and 3 are Newton steps
+// (translation) and 6 (orientation) steps, of which 2 and 3 are Newton steps
 // with a 12 x 12 inverse, and reaches the residual of the balanced Schur
 // method (tests/solvers/riccati_core).
 //
@@ -58,7 +55,7 @@
 #include <Eigen/QR>
 
 #include "solvers/riccati/care/care_solver.hpp"
-#include "solvers/riccati/dense/symmetric_indefinite_inverse.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
 
 namespace qsddre::riccati {
 
@@ -96,20 +93,15 @@ class SignFunctionCare {
  private:
   bool iterate_sign(SignCareReport& report, const CareOptions& options);
   void read_hamiltonian_blocks();
-  struct InverseSignal {
-    bool singular = false;
-    double spread = 0.0;  ///< min / max |pivot| (Gauss–Jordan) or |eigenvalue of D| (LDL^T)
-    double log_abs_determinant = 0.0;
-  };
-  InverseSignal newton_step(double& change);
+  SmallInverseReport newton_step(double& change);
   double square_minus_identity();
   double newton_schulz_step();
   double extract_root(double sign_of_root, MatN& X);
   double extract_roots_from_top_blocks(const CareOptions& options);
   void compute_residuals(const MatN& A, const MatN& S, const MatN& Q, SignCareReport& report);
 
-  MatH Z_, Z_next_, inverse_;
-  SymmetricInverseWorkspace<kTwoN> symmetric_work_;
+  MatH Z_, Z_next_;
+  Eigen::PartialPivLU<MatH> lu_;  // dynamic size only (invert_with_pivots)
   // Hamiltonian blocks of Z = [[E, F], [G, -E^T]] (F, G symmetric) and of the
   // skew-Hamiltonian Z^2 - I = [[M, N], [K, M^T]] (N, K skew-symmetric)
   MatN E_, F_, G_, M_, N_, K_, product_;

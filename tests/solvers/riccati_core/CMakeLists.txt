@@ -1,7 +1,6 @@
 # Riccati building blocks (CARE, Lyapunov, exponential) and the suite every
 # registered finite-horizon solver inherits.
-qsddre_add_test(test_riccati_care SOURCES test_care.cpp test_care_decoupling.cpp test_lyapunov_expm.cpp test_small_inverse.cpp test_small_least_squares.cpp
-    test_symmetric_indefinite_inverse.cpp LIBS qsddre_test_support)
+qsddre_add_test(test_riccati_care SOURCES test_care.cpp test_care_decoupling.cpp test_lyapunov_expm.cpp test_small_inverse.cpp test_small_least_squares.cpp LIBS qsddre_test_support)
 qsddre_add_test(test_matrix_exponential SOURCES test_matrix_exponential.cpp LIBS qsddre_test_support)
 qsddre_add_test(test_riccati_registry SOURCES test_solver_registry.cpp LIBS qsddre_test_support)
 qsddre_add_test(test_riccati_solvers PLUGINS SOURCES test_finite_horizon_suite.cpp test_closed_form.cpp test_kernel_status.cpp LIBS qsddre_test_support)

@@ -330,7 +330,7 @@ TEST(CareSign, TopBlockAndLeastSquaresExtractionBothGiveTheTrueRoots) {
     SignFunctionCare<Eigen::Dynamic> sign;
     CareOptions options;
     // X- is conditioned like 1 / s (below), so its residual is ~ u / s: at s = 1e-8
-    // that is above the default 1e-8 (measured 2e-9 .. 2.5e-8 depending on the rounding of W).
+    // that is at the default 1e-8 (measured 1.9e-9 with an LU Newton inverse, 2.5e-8 with an LDL^T one).
     options.max_relative_residual = std::max(options.max_relative_residual, 1e2 * 2.2e-16 / weak_input);
     const auto report = sign.solve(A, S, Q, options);
     ASSERT_TRUE(report.ok()) << weak_input << ": " << report.message;
