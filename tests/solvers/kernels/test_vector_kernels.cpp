@@ -19,6 +19,7 @@
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/quadrotor_problems.hpp"
+#include "tests/support/random_matrices.hpp"
 
 namespace {
 
@@ -32,20 +33,7 @@ class VectorKernels : public ::testing::Test {
   void TearDown() override { k::set_kernel_set(k::best_kernel_set()); }
 };
 
-template <int N>
-Eigen::Matrix<double, N, N> random_matrix(std::mt19937& rng, double conditioning_decades) {
-  std::normal_distribution<double> gauss;
-  using Mat = Eigen::Matrix<double, N, N>;
-  Mat U, V;
-  for (auto* m : {&U, &V})
-    for (int j = 0; j < N; ++j)
-      for (int i = 0; i < N; ++i) (*m)(i, j) = gauss(rng);
-  const Mat Q1 = Eigen::HouseholderQR<Mat>(U).householderQ();
-  const Mat Q2 = Eigen::HouseholderQR<Mat>(V).householderQ();
-  Eigen::Matrix<double, N, 1> sigma;
-  for (int i = 0; i < N; ++i) sigma(i) = std::pow(10.0, -conditioning_decades * i / (N - 1));
-  return Q1 * sigma.asDiagonal() * Q2;  // singular values spread over conditioning_decades
-}
+using qsddre::testing::random_matrix_with_spread;
 
 // The raw kernel of one set on a copy of a (row-major inversion).
 template <int N>
@@ -114,8 +102,8 @@ TEST_F(VectorKernels, InversesAgreeOnRandomMatrices) {
   for (int trial = 0; trial < 20; ++trial) {
     for (double decades : {0.0, 4.0, 8.0}) {
       const std::string label = "trial " + std::to_string(trial) + ", cond 1e" + std::to_string(decades);
-      expect_same_inversion<6>(random_matrix<6>(rng, decades), "6x6 " + label);
-      expect_same_inversion<12>(random_matrix<12>(rng, decades), "12x12 " + label);
+      expect_same_inversion<6>(random_matrix_with_spread<6>(rng, decades), "6x6 " + label);
+      expect_same_inversion<12>(random_matrix_with_spread<12>(rng, decades), "12x12 " + label);
     }
   }
 }
@@ -142,7 +130,7 @@ TEST_F(VectorKernels, InversesAgreeOnQuadrotorHamiltonians) {
 TEST_F(VectorKernels, ReportsAgree) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 10; ++trial) {
-    const Eigen::Matrix<double, 12, 12> a = random_matrix<12>(rng, 6.0);
+    const Eigen::Matrix<double, 12, 12> a = random_matrix_with_spread<12>(rng, 6.0);
     k::set_kernel_set(k::KernelSet::Baseline);
     Eigen::Matrix<double, 12, 12> inverse = a;
     const auto baseline = qr::invert_in_place(inverse);
@@ -162,11 +150,11 @@ TEST_F(VectorKernels, ReportsAgree) {
 // same pivot with the same verdict.
 TEST_F(VectorKernels, SingularAndNonFiniteInputsStopAtTheSamePivot) {
   std::mt19937 rng(3);
-  Eigen::Matrix<double, 12, 12> zero_column = random_matrix<12>(rng, 0.0);
+  Eigen::Matrix<double, 12, 12> zero_column = random_matrix_with_spread<12>(rng, 0.0);
   zero_column.col(4).setZero();
-  Eigen::Matrix<double, 12, 12> with_nan = random_matrix<12>(rng, 0.0);
+  Eigen::Matrix<double, 12, 12> with_nan = random_matrix_with_spread<12>(rng, 0.0);
   with_nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
-  Eigen::Matrix<double, 12, 12> with_infinity = random_matrix<12>(rng, 0.0);
+  Eigen::Matrix<double, 12, 12> with_infinity = random_matrix_with_spread<12>(rng, 0.0);
   with_infinity(7, 2) = std::numeric_limits<double>::infinity();
   for (const auto* a : {&zero_column, &with_nan, &with_infinity}) {
     const auto baseline = raw_invert<12>(k::KernelSet::Baseline, *a);
@@ -187,7 +175,7 @@ TEST_F(VectorKernels, SolvesAgree) {
   std::mt19937 rng(11);
   std::normal_distribution<double> gauss;
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Matrix<double, 6, 6> a = random_matrix<6>(rng, 6.0);
+    const Eigen::Matrix<double, 6, 6> a = random_matrix_with_spread<6>(rng, 6.0);
     Eigen::Matrix<double, 6, 6> b;
     for (double& x : b.reshaped()) x = gauss(rng);
     const Eigen::Matrix<double, 6, 6> reference = a.partialPivLu().solve(b);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "solvers/riccati/dense/small_inverse.hpp"
+#include "tests/support/random_matrices.hpp"
 
 namespace {
 
@@ -18,18 +19,9 @@ using qsddre::riccati::solve_in_place;
 template <int N>
 void check_random(unsigned seed, double conditioning_decades) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> gauss;
   using Mat = Eigen::Matrix<double, N, N>;
-  Mat U, V;
-  for (auto* m : {&U, &V})
-    for (int j = 0; j < N; ++j)
-      for (int i = 0; i < N; ++i) (*m)(i, j) = gauss(rng);
-  // A = Q1 diag(10^-k) Q2: singular values spread over conditioning_decades.
-  const Mat Q1 = Eigen::HouseholderQR<Mat>(U).householderQ();
-  const Mat Q2 = Eigen::HouseholderQR<Mat>(V).householderQ();
-  Eigen::Matrix<double, N, 1> sigma;
-  for (int i = 0; i < N; ++i) sigma(i) = std::pow(10.0, -conditioning_decades * i / (N - 1));
-  const Mat A = Q1 * sigma.asDiagonal() * Q2;
+  Eigen::Matrix<double, N, 1> sigma;  // A = Q1 diag(sigma) Q2: singular values spread over conditioning_decades
+  const Mat A = qsddre::testing::random_matrix_with_spread<N>(rng, conditioning_decades, &sigma);
   Mat inverse = A;
   const auto report = invert_in_place(inverse);
   ASSERT_FALSE(report.singular);
