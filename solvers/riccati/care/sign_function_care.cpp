@@ -136,7 +136,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       const double pivot_ratio = inverse.pivot_ratio();
       // Cheap singularity signal (pivot spread of U; the 1-norm rcond
       // estimate would cost as much as the inverse itself).
-      if (inverse.singular || !(pivot_ratio > 1e2 * kUnitRoundoff)) {
+      if (!(pivot_ratio > 1e2 * kUnitRoundoff)) {  // 0 for a singular report
         report.status = CareStatus::HamiltonianImaginaryAxis;
         report.message = "sign iteration: Z_" + std::to_string(k) + " is singular (pivot ratio " +
                          format_number(pivot_ratio) + "): a Hamiltonian eigenvalue on or near the imaginary axis";
