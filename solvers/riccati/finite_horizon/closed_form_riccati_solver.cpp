@@ -220,14 +220,14 @@ bool ClosedFormRiccatiSolver<N, M>::prepare_stabilising_form(const Problem& p, c
 }
 
 template <int N, int M>
-void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result& result) {
+bool ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result& result) {
   // M = exp(Acl+ tau) decays; W = G - M G M^T
   const ExponentialReport ex = matrix_exponential<N>(stable_exponent_, tau, exp_);
   result.diagnostics.exponential_norm = ex.norm;
   if (!ex.ok()) {
     result.status = to_riccati_status(ex.status);
     result.message = "exp(Acl+ tau) of the stabilising form: " + ex.message;
-    return;
+    return false;
   }
   congruence(P_, exp_, G_, work_);
   P_ = G_ - P_;  // W
@@ -240,7 +240,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result
     result.message =
         "stabilising form: I + (F - K_ss^+) W(tau) is singular to working precision: rcond = " + format_number(rcond) +
         " at tau = " + format_number(tau) + " s";
-    return;
+    return false;
   }
   multiply(P_, work2_, X0_);  // L
   const double l_norm = P_.norm();
@@ -271,6 +271,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result
         "stabilising-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
         " exceeds " + format_number(options_.max_error_estimate) + " at tau = " + format_number(tau) + " s";
   }
+  return true;
 }
 
 template <int N, int M>
@@ -360,13 +361,26 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
 template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::cross_check_growing_form(double tau, double exponential_norm, Result& result) {
   cross_check_.status = RiccatiStatus::Success;
-  evaluate_stabilising_form(tau, cross_check_);
+  const bool formed = evaluate_stabilising_form(tau, cross_check_);
   // Its K, not its estimate: that model is pessimistic here (||X0|| ||G||
   // large: 2.0 for the 8 x 8 case above, whose stabilising-form K is right
-  // to 1e-12). A K it could not form (singular I + X0 W, overflow) gives no
-  // second opinion, and the first-order estimate stands.
-  if (cross_check_.status != RiccatiStatus::Success && cross_check_.status != RiccatiStatus::InaccurateResult) return;
-  if (!cross_check_.K.allFinite()) return;
+  // to 1e-12). A K it could not form (a singular I + X0 W, an overflow: the
+  // early returns of evaluate_stabilising_form, which leave cross_check_.K
+  // empty or the previous solve's) is no second opinion, and the first-order
+  // estimate alone is what this check exists to doubt: the answer is
+  // InaccurateResult (found by fuzz_riccati: a = 5.125, b = 1.65e40, q = 0,
+  // F = 0, tau = 5 s returned K = K_ss^+ = 3.8e-80 for the exact K = 0 with
+  // an estimate of 2e-16; test_closed_form.cpp).
+  const bool second_opinion =
+      formed && cross_check_.K.allFinite() &&
+      (cross_check_.status == RiccatiStatus::Success || cross_check_.status == RiccatiStatus::InaccurateResult);
+  if (!second_opinion) {
+    result.status = RiccatiStatus::InaccurateResult;
+    result.message = "Eq. (21) with the growing exp(-Acl tau) (||.||_F = " + format_number(exponential_norm) +
+                     ") needs the decaying-exponential form as a second opinion at tau = " + format_number(tau) +
+                     " s, which failed: " + cross_check_.message;
+    return;
+  }
   const double difference =
       (result.K - cross_check_.K).norm() / std::max(cross_check_.K.norm(), std::numeric_limits<double>::min());
   result.diagnostics.error_estimate = std::max(result.diagnostics.error_estimate, difference);

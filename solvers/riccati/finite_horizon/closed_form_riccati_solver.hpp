@@ -33,7 +33,9 @@
 // Once u ||e^{-Acl tau}||^2 exceeds it as well, that model, evaluated at the
 // computed P^-1, can miss the slow modes lost in the rounding of P; the answer
 // is then checked against the same K written in decaying exponentials (the
-// stabilising form below, with G = -E), and the difference joins the estimate.
+// stabilising form below, with G = -E), and the difference joins the estimate;
+// a stabilising form that forms no K (singular I + X0 W, overflow) is no
+// second opinion, and the answer is InaccurateResult.
 // diagnostics.relative_residual is the CARE residual of K_ss: with the
 // analytic dK/dtau of Eq. (21) the DRE residual reduces to exactly that.
 // F = K_ss (to the accuracy of K_ss) gives K = F for every horizon; another
@@ -116,7 +118,9 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// ||K_ss^+|| (then true); hardness_.root_cancellation set either way.
   bool needs_stabilising_form(const Problem& problem, const MatN& S);
   bool prepare_stabilising_form(const Problem& problem, const MatN& S, Result& result);
-  void evaluate_stabilising_form(double horizon_s, Result& result);
+  /// K of the stabilising form into result.K; false when it could not be
+  /// formed (result.K then untouched, the status says why).
+  bool evaluate_stabilising_form(double horizon_s, Result& result);
   /// Positive root, u ||exp(-Acl tau)||^2 > max_error_estimate: the answer
   /// against the stabilising form (see the .cpp); InaccurateResult if they differ.
   void cross_check_growing_form(double horizon_s, double exponential_norm, Result& result);

@@ -258,6 +258,40 @@ TEST(ClosedForm, LyapunovRouteForEq22WhenOnlyOneRootExists) {
   EXPECT_GT(solver->counters().fallbacks, 0) << "the sign method cannot give both roots here";
 }
 
+// Found by fuzz_riccati (tests/fuzz/regressions/riccati): a = 5.125,
+// b = 1.65e40 (S ~ 3e80), q = 0, r = 1, F = 0. Then K = 0 solves the DRE for
+// every tau (the exact reference), with K_ss^+ = 2a/S ~ 4e-80 and K_ss^- = 0.
+// At tau = 5 s the positive root's exp(-Acl tau) = e^{a tau} ~ 1e11 calls for
+// the cross-check against the stabilising form, whose I + X0 W (= e^{-2 a
+// tau} in exact arithmetic) is singular to working precision: it forms no K.
+// The cross-check then compared the answer with that unformed K (an Eigen
+// size assertion in the fuzz build, an out-of-bounds read in release), and
+// once that was fixed, returned K = K_ss^+ with an estimate of 2e-16.
+TEST(ClosedForm, CrossCheckThatFormsNoKIsNoSecondOpinion) {
+  const MatrixXd one = MatrixXd::Identity(1, 1), zero = MatrixXd::Zero(1, 1);
+  const double b = 0x1.8404069746163p+133;  // the fuzz input's bytes
+  for (const char* name : {"lyapunov-negative", "lyapunov-positive"}) {
+    auto solver = make_dynamic(name);  // one object: the fuzz target's order of solves
+    for (auto [a, tau] : {std::pair{5.125, 5.0}, std::pair{5.125, 2.5}, std::pair{-2.875, 5.0}}) {
+      const rc::DynamicProblem p{a * one, b * one, zero, one, zero};
+      const auto r = solver->solve(p, tau);
+      if (!r.ok()) {
+        EXPECT_FALSE(r.message.empty()) << name;
+        continue;
+      }
+      // Exact K = 0: any other K is a relative error of 1, which a success's
+      // estimate must cover (0.1: the estimates are trusted to within 10x).
+      EXPECT_TRUE(r.K(0, 0) == 0.0 || r.diagnostics.error_estimate >= 0.1)
+          << name << ", a = " << a << ", tau = " << tau << ": K = " << r.K(0, 0)
+          << ", estimate = " << r.diagnostics.error_estimate;
+    }
+  }
+  auto positive = make_dynamic("lyapunov-positive");
+  const auto r = positive->solve({5.125 * one, b * one, zero, one, zero}, 5.0);
+  EXPECT_EQ(r.status, RiccatiStatus::InaccurateResult) << r.message;
+  EXPECT_NE(r.message.find("second opinion"), std::string::npos) << r.message;
+}
+
 TEST(ClosedForm, OverflowingInputWeightIsAStatusForEveryCareMethod) {
   // Finite input whose S = B R^-1 B^T overflows (b = 1e200, r = 1: S = 1e400):
   // found by fuzz_riccati, where LAPACK's dgebal stopped the process.
