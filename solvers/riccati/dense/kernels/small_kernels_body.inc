@@ -9,10 +9,16 @@
 // in an unnamed namespace (internal linkage: no weak or COMDAT symbol another
 // object could resolve to), entry points only in the includer's namespace.
 //
-// The arithmetic is that of the Eigen versions these replaced, operation for
-// operation (same pivots, same order of updates), so the baseline build
-// rounds exactly as before; the AVX2 + FMA build differs only where a
-// multiply-add is fused.
+// The arithmetic is that of the Eigen versions these replaced (same pivots,
+// same order of updates), except that the inverse's pivot row is scaled by
+// the reciprocal of the pivot, as LAPACK's dgetf2 does, instead of divided
+// by it: one division per pivot instead of one per entry (at most one more
+// rounding per entry of that row). bench_riccati_core, the same pinned
+// run: kernels:avx2_fma/invert-12x12 0.90 of the division form (a vector
+// division per 4 entries was the AVX2 loop's bottleneck), the baseline's
+// 1.02 (SSE2 hides its divisions). A pivot below DBL_MIN, whose reciprocal
+// would overflow, is still divided by. The AVX2 + FMA build differs from the baseline only
+// where a multiply-add is fused.
 
 namespace {
 
@@ -91,6 +97,7 @@ int invert_row_major(double* a, double* pivots) {
     pivots[k] = pivot;
     if (!usable_pivot(pivot)) return k;
     const double inverse_pivot = 1.0 / pivot;
+    const bool scale_by_reciprocal = __builtin_fabs(pivot) >= 2.2250738585072014e-308;  // DBL_MIN
     double* pivot_row = a + k * kN;
     if constexpr (kWidthHere == kWidth) {
       constexpr int kVectors = kN / kWidth;
@@ -100,7 +107,7 @@ int invert_row_major(double* a, double* pivots) {
       const double column = k;
       for (int c = 0; c < kVectors; ++c) {
         load(q[c], pivot_row + c * kWidth);
-        q[c] /= pivot;
+        q[c] = scale_by_reciprocal ? q[c] * inverse_pivot : q[c] / pivot;
         q[c] = lane[c] == column ? Vector{} + inverse_pivot : q[c];
       }
       for (int i = 0; i < kN; ++i) {
@@ -119,7 +126,8 @@ int invert_row_major(double* a, double* pivots) {
       for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kWidth, q[c]);
     } else {  // sizes that are no whole number of vectors: the same operations, entry by entry
       pivot_row[k] = 1.0;
-      for (int j = 0; j < kN; ++j) pivot_row[j] /= pivot;
+      for (int j = 0; j < kN; ++j)
+        pivot_row[j] = scale_by_reciprocal ? pivot_row[j] * inverse_pivot : pivot_row[j] / pivot;
       for (int i = 0; i < kN; ++i) {
         if (i == k) continue;
         double* row = a + i * kN;
