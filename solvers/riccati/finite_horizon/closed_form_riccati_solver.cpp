@@ -265,7 +265,9 @@ bool ClosedFormRiccatiSolver<N, M>::evaluate_stabilising_form(double tau, Result
   if (!std::isfinite(result.diagnostics.error_estimate) || !result.K.allFinite()) {
     result.status = RiccatiStatus::NonFiniteIntermediate;
     result.message = "stabilising form: K is not finite at tau = " + format_number(tau) + " s";
-  } else if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
+    return false;
+  }
+  if (!(result.diagnostics.error_estimate <= options_.max_error_estimate)) {
     result.status = RiccatiStatus::InaccurateResult;
     result.message =
         "stabilising-form rounding-error estimate ||dK||/||K|| = " + format_number(result.diagnostics.error_estimate) +
@@ -361,7 +363,7 @@ void ClosedFormRiccatiSolver<N, M>::evaluate(double tau, Result& result) {
 template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::cross_check_growing_form(double tau, double exponential_norm, Result& result) {
   cross_check_.status = RiccatiStatus::Success;
-  const bool formed = evaluate_stabilising_form(tau, cross_check_);
+  const bool formed = evaluate_stabilising_form(tau, cross_check_);  // a finite K, Success or InaccurateResult
   // Its K, not its estimate: that model is pessimistic here (||X0|| ||G||
   // large: 2.0 for the 8 x 8 case above, whose stabilising-form K is right
   // to 1e-12). A K it could not form (a singular I + X0 W, an overflow: the
@@ -371,10 +373,7 @@ void ClosedFormRiccatiSolver<N, M>::cross_check_growing_form(double tau, double 
   // InaccurateResult (found by fuzz_riccati: a = 5.125, b = 1.65e40, q = 0,
   // F = 0, tau = 5 s returned K = K_ss^+ = 3.8e-80 for the exact K = 0 with
   // an estimate of 2e-16; test_closed_form.cpp).
-  const bool second_opinion =
-      formed && cross_check_.K.allFinite() &&
-      (cross_check_.status == RiccatiStatus::Success || cross_check_.status == RiccatiStatus::InaccurateResult);
-  if (!second_opinion) {
+  if (!formed) {
     result.status = RiccatiStatus::InaccurateResult;
     result.message = "Eq. (21) with the growing exp(-Acl tau) (||.||_F = " + format_number(exponential_norm) +
                      ") needs the decaying-exponential form as a second opinion at tau = " + format_number(tau) +

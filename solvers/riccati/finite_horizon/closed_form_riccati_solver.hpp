@@ -118,8 +118,8 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// ||K_ss^+|| (then true); hardness_.root_cancellation set either way.
   bool needs_stabilising_form(const Problem& problem, const MatN& S);
   bool prepare_stabilising_form(const Problem& problem, const MatN& S, Result& result);
-  /// K of the stabilising form into result.K; false when it could not be
-  /// formed (result.K then untouched, the status says why).
+  /// K of the stabilising form into result.K; false when no finite K was
+  /// formed (the status says why; result.K is then unusable).
   bool evaluate_stabilising_form(double horizon_s, Result& result);
   /// Positive root, u ||exp(-Acl tau)||^2 > max_error_estimate: the answer
   /// against the stabilising form (see the .cpp); InaccurateResult if they differ.
