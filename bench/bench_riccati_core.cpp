@@ -350,7 +350,7 @@ void invert_12x12(benchmark::State& state) {
   }
 }
 
-// dispatched: rc::multiply (the kernel set's 6 x 6 product); else Eigen's
+// dispatched: the kernel set's 6 x 6 product through its table; else Eigen's
 // inline lazy product on the same operands.
 void multiply_6x6(benchmark::State& state, bool dispatched) {
   const Eigen::Matrix<double, 12, 12> H = orientation_hamiltonian();
@@ -358,7 +358,7 @@ void multiply_6x6(benchmark::State& state, bool dispatched) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(a.data());
     if (dispatched)
-      rc::multiply(c, a, b);
+      rc::kernels::active_kernels().multiply_6(c.data(), a.data(), b.data());
     else
       c.noalias() = a.lazyProduct(b);
     benchmark::DoNotOptimize(c.data());

@@ -21,7 +21,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -38,9 +40,21 @@ struct SmallInverseReport {
 };
 
 namespace detail {
+// std::frexp(x, &exponent) read off the bits where x is normal (the same
+// mantissa in [0.5, 1) and exponent), std::frexp itself otherwise. The
+// library call is not inlined, and one per pivot was ~15 % of a 12 x 12
+// inverse on the sign iteration's path (callgrind, the 10 s Cobra).
+inline double split_binary_exponent(double x, int& exponent) {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased_exponent == 0 || biased_exponent == 0x7ff) return std::frexp(x, &exponent);
+  exponent = biased_exponent - 1022;
+  return std::bit_cast<double>((bits & 0x800fffffffffffffULL) | (std::uint64_t{1022} << 52));
+}
+
 // The pivot bookkeeping both eliminations share: min/max |pivot| and
 // log|det| = log(mantissa product) + exponent sum * ln 2, the product
-// renormalised by frexp at every pivot (no overflow or underflow; one log
+// renormalised by frexp (split_binary_exponent) at every pivot (no overflow or underflow; one log
 // per elimination instead of one per pivot).
 class PivotRecord {
  public:
@@ -56,7 +70,7 @@ class PivotRecord {
     report_.min_abs_pivot = std::min(report_.min_abs_pivot, abs_pivot);
     report_.max_abs_pivot = std::max(report_.max_abs_pivot, abs_pivot);
     int exponent = 0;
-    mantissa_product_ = std::frexp(mantissa_product_ * abs_pivot, &exponent);
+    mantissa_product_ = split_binary_exponent(mantissa_product_ * abs_pivot, exponent);
     exponent_sum_ += exponent;
     return true;
   }

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "tests/support/random_matrices.hpp"
@@ -62,6 +66,47 @@ TEST(SmallInverse, LogDeterminantOfHugeAndTinyPivotsDoesNotOverflow) {
     ASSERT_FALSE(report.singular);
     EXPECT_NEAR(report.log_abs_determinant, 12.0 * std::log(scale), 1e-12 * 12.0 * std::abs(std::log(scale)));
   }
+}
+
+// The pivot product's renormalisation reads the exponent off the bits; it
+// must give std::frexp's mantissa and exponent bit for bit, normal or not.
+TEST(SmallInverse, BinaryExponentSplitEqualsFrexp) {
+  std::vector<double> values{1.0,
+                             0.5,
+                             0.75,
+                             3.0,
+                             1e300,
+                             1e-300,
+                             std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::min(),
+                             std::nextafter(std::numeric_limits<double>::min(), 1.0),
+                             std::numeric_limits<double>::denorm_min(),
+                             0.5 * std::numeric_limits<double>::min(),
+                             0.0};
+  std::mt19937_64 rng(29);
+  for (int i = 0; i < 10000; ++i) {  // random bit patterns: every exponent, sign and mantissa
+    const double x = std::bit_cast<double>(rng());
+    if (std::isfinite(x)) values.push_back(std::abs(x));
+  }
+  for (const double x : values) {
+    int expected_exponent = 0, exponent = 0;
+    const double expected = std::frexp(x, &expected_exponent);
+    const double mantissa = qsddre::riccati::detail::split_binary_exponent(x, exponent);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(mantissa), std::bit_cast<std::uint64_t>(expected)) << x;
+    EXPECT_EQ(exponent, expected_exponent) << x;
+  }
+}
+
+// Subnormal pivots (the library's frexp path) still give log|det| exactly.
+TEST(SmallInverse, LogDeterminantOfSubnormalPivots) {
+  const double tiny = 1e-310;  // subnormal
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Identity();
+  A(2, 2) = tiny;
+  A(4, 4) = tiny;
+  const auto report = invert_in_place(A);
+  ASSERT_FALSE(report.singular);
+  // log of a subnormal: exact to the rounding of two logs of size 714.
+  EXPECT_NEAR(report.log_abs_determinant, 2.0 * std::log(tiny), 1e-13 * 2.0 * std::abs(std::log(tiny)));
 }
 
 TEST(SmallInverse, PivotingHandlesAZeroLeadingEntry) {

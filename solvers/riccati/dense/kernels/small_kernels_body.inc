@@ -58,16 +58,125 @@ inline int pivot_row_index(const double* a, int k) {
 // argument would change the calling convention in the baseline object).
 #if defined(__AVX__)
 constexpr int kWidth = 4;
-typedef double Vector __attribute__((vector_size(32)));
 #else
 constexpr int kWidth = 2;
-typedef double Vector __attribute__((vector_size(16)));
 #endif
-inline void load(Vector& v, const double* p) {
+template <int kLanes>
+struct VectorOf;
+template <>
+struct VectorOf<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+#if defined(__AVX__)
+template <>
+struct VectorOf<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+#endif
+template <class V>
+inline void load(V& v, const double* p) {
   __builtin_memcpy(&v, p, sizeof v);
 }
-inline void store(double* p, const Vector& v) {
+template <class V>
+inline void store(double* p, const V& v) {
   __builtin_memcpy(p, &v, sizeof v);
+}
+// The widest vector that divides a row of kN entries: kWidth, else 2 (a 6-entry
+// row under AVX is 3 two-lane vectors), else 1 (entry by entry).
+template <int kN>
+constexpr int row_vector_width() {
+  return kN % kWidth == 0 ? kWidth : (kN % 2 == 0 ? 2 : 1);
+}
+
+// Rows x and y of kN entries exchanged, by whole vectors where kWidthHere > 1
+// (they are read as vectors next: see invert_row_major).
+template <int kN, int kWidthHere>
+inline void swap_rows(double* x, double* y) {
+  if constexpr (kWidthHere > 1) {
+    using Vector = typename VectorOf<kWidthHere>::type;
+    for (int c = 0; c < kN / kWidthHere; ++c) {
+      Vector u, v;
+      load(u, x + c * kWidthHere);
+      load(v, y + c * kWidthHere);
+      store(x + c * kWidthHere, v);
+      store(y + c * kWidthHere, u);
+    }
+  } else {
+    for (int j = 0; j < kN; ++j) swap_entries(x[j], y[j]);
+  }
+}
+
+// Whether invert_row_major eliminates by the unrolled steps below (AVX
+// builds) or by the loop (SSE2: the unrolled form ran 1.08x (6 x 6) and 1.17x
+// (12 x 12) the loop's time there; under AVX2 0.58x and 0.87x).
+#if defined(__AVX__)
+constexpr bool kUnrolledPivots = true;
+#else
+constexpr bool kUnrolledPivots = false;
+#endif
+
+// Pivot k of the vector form of invert_row_major, then (recursively) pivots
+// k + 1 .. kN - 1: k is a compile-time constant, so column k + 1 is taken out
+// of the updated vectors by a fixed lane (column[i] = a(i, k) on entry)
+// instead of being read back from the rows just stored, which the store
+// buffer cannot forward to a scalar load without a stall.
+template <int kN, int kLanes, int k>
+int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, double* column) {
+  using Vector = typename VectorOf<kLanes>::type;
+  constexpr int kVectors = kN / kLanes;
+  constexpr int kNext = k + 1 < kN ? k + 1 : k;  // column read for the next pivot
+  constexpr int kNextVector = kNext / kLanes, kNextLane = kNext % kLanes;
+  int p = k;
+  double largest = __builtin_fabs(column[k]);
+  for (int i = k + 1; i < kN; ++i) {  // pivot_row_index's choice, on the column copy
+    const double candidate = __builtin_fabs(column[i]);
+    if (candidate > largest) {
+      largest = candidate;
+      p = i;
+    }
+  }
+  row_of_pivot[k] = p;
+  if (p != k) {
+    swap_rows<kN, kLanes>(a + k * kN, a + p * kN);
+    swap_entries(column[k], column[p]);
+  }
+  const double pivot = column[k];
+  pivots[k] = pivot;
+  if (!usable_pivot(pivot)) return k;
+  const double inverse_pivot = 1.0 / pivot;
+  const bool scale_by_reciprocal = __builtin_fabs(pivot) >= 2.2250738585072014e-308;  // DBL_MIN
+  double* pivot_row = a + k * kN;
+  Vector q[kVectors], lane[kVectors];
+  for (int c = 0; c < kVectors; ++c)
+    for (int l = 0; l < kLanes; ++l) lane[c][l] = c * kLanes + l;
+  const double column_index = k;
+  for (int c = 0; c < kVectors; ++c) {
+    load(q[c], pivot_row + c * kLanes);
+    q[c] = scale_by_reciprocal ? q[c] * inverse_pivot : q[c] / pivot;
+    q[c] = lane[c] == column_index ? Vector{} + inverse_pivot : q[c];
+  }
+  double next_column[kN];
+  for (int i = 0; i < kN; ++i) {
+    if (i == k) continue;
+    double* row = a + i * kN;
+    const double multiplier = column[i];
+    const Vector entry_k = Vector{} - multiplier * inverse_pivot;
+    for (int c = 0; c < kVectors; ++c) {
+      Vector updated;
+      load(updated, row + c * kLanes);
+      updated -= multiplier * q[c];
+      updated = lane[c] == column_index ? entry_k : updated;
+      store(row + c * kLanes, updated);
+      if (c == kNextVector) next_column[i] = updated[kNextLane];
+    }
+  }
+  for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kLanes, q[c]);
+  if constexpr (k + 1 < kN) {
+    next_column[k] = q[kNextVector][kNextLane];
+    return gauss_jordan_vector_step<kN, kLanes, k + 1>(a, pivots, row_of_pivot, next_column);
+  } else {
+    return kN;
+  }
 }
 
 // a <- a^-1 for a row-major kN x kN a by Gauss–Jordan with partial (row)
@@ -86,54 +195,61 @@ inline void store(double* p, const Vector& v) {
 // same to the bit.
 template <int kN>
 int invert_row_major(double* a, double* pivots) {
-  constexpr int kWidthHere = kN % kWidth == 0 ? kWidth : 1;
+  constexpr int kLanes = row_vector_width<kN>();
   int row_of_pivot[kN];
-  for (int k = 0; k < kN; ++k) {
-    const int p = pivot_row_index<kN, kN, 1>(a, k);
-    row_of_pivot[k] = p;
-    if (p != k)
-      for (int j = 0; j < kN; ++j) swap_entries(a[k * kN + j], a[p * kN + j]);
-    const double pivot = a[k * kN + k];
-    pivots[k] = pivot;
-    if (!usable_pivot(pivot)) return k;
-    const double inverse_pivot = 1.0 / pivot;
-    const bool scale_by_reciprocal = __builtin_fabs(pivot) >= 2.2250738585072014e-308;  // DBL_MIN
-    double* pivot_row = a + k * kN;
-    if constexpr (kWidthHere == kWidth) {
-      constexpr int kVectors = kN / kWidth;
-      Vector q[kVectors], lane[kVectors];
-      for (int c = 0; c < kVectors; ++c)
-        for (int l = 0; l < kWidth; ++l) lane[c][l] = c * kWidth + l;
-      const double column = k;
-      for (int c = 0; c < kVectors; ++c) {
-        load(q[c], pivot_row + c * kWidth);
-        q[c] = scale_by_reciprocal ? q[c] * inverse_pivot : q[c] / pivot;
-        q[c] = lane[c] == column ? Vector{} + inverse_pivot : q[c];
-      }
-      for (int i = 0; i < kN; ++i) {
-        if (i == k) continue;
-        double* row = a + i * kN;
-        const double multiplier = row[k];
-        const Vector entry_k = Vector{} - multiplier * inverse_pivot;
+  if constexpr (kLanes > 1 && kUnrolledPivots) {
+    double column[kN];
+    for (int i = 0; i < kN; ++i) column[i] = a[i * kN];
+    const int count = gauss_jordan_vector_step<kN, kLanes, 0>(a, pivots, row_of_pivot, column);
+    if (count < kN) return count;
+  } else {
+    for (int k = 0; k < kN; ++k) {
+      const int p = pivot_row_index<kN, kN, 1>(a, k);
+      row_of_pivot[k] = p;
+      if (p != k) swap_rows<kN, kLanes>(a + k * kN, a + p * kN);
+      const double pivot = a[k * kN + k];
+      pivots[k] = pivot;
+      if (!usable_pivot(pivot)) return k;
+      const double inverse_pivot = 1.0 / pivot;
+      const bool scale_by_reciprocal = __builtin_fabs(pivot) >= 2.2250738585072014e-308;  // DBL_MIN
+      double* pivot_row = a + k * kN;
+      if constexpr (kLanes > 1) {
+        using Vector = typename VectorOf<kLanes>::type;
+        constexpr int kVectors = kN / kLanes;
+        Vector q[kVectors], lane[kVectors];
+        for (int c = 0; c < kVectors; ++c)
+          for (int l = 0; l < kLanes; ++l) lane[c][l] = c * kLanes + l;
+        const double column_index = k;
         for (int c = 0; c < kVectors; ++c) {
-          Vector updated;
-          load(updated, row + c * kWidth);
-          updated -= multiplier * q[c];
-          updated = lane[c] == column ? entry_k : updated;
-          store(row + c * kWidth, updated);
+          load(q[c], pivot_row + c * kLanes);
+          q[c] = scale_by_reciprocal ? q[c] * inverse_pivot : q[c] / pivot;
+          q[c] = lane[c] == column_index ? Vector{} + inverse_pivot : q[c];
         }
-      }
-      for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kWidth, q[c]);
-    } else {  // sizes that are no whole number of vectors: the same operations, entry by entry
-      pivot_row[k] = 1.0;
-      for (int j = 0; j < kN; ++j)
-        pivot_row[j] = scale_by_reciprocal ? pivot_row[j] * inverse_pivot : pivot_row[j] / pivot;
-      for (int i = 0; i < kN; ++i) {
-        if (i == k) continue;
-        double* row = a + i * kN;
-        const double multiplier = row[k];
-        row[k] = 0.0;
-        for (int j = 0; j < kN; ++j) row[j] -= multiplier * pivot_row[j];
+        for (int i = 0; i < kN; ++i) {
+          if (i == k) continue;
+          double* row = a + i * kN;
+          const double multiplier = row[k];
+          const Vector entry_k = Vector{} - multiplier * inverse_pivot;
+          for (int c = 0; c < kVectors; ++c) {
+            Vector updated;
+            load(updated, row + c * kLanes);
+            updated -= multiplier * q[c];
+            updated = lane[c] == column_index ? entry_k : updated;
+            store(row + c * kLanes, updated);
+          }
+        }
+        for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kLanes, q[c]);
+      } else {  // sizes that are no whole number of vectors: the same operations, entry by entry
+        pivot_row[k] = 1.0;
+        for (int j = 0; j < kN; ++j)
+          pivot_row[j] = scale_by_reciprocal ? pivot_row[j] * inverse_pivot : pivot_row[j] / pivot;
+        for (int i = 0; i < kN; ++i) {
+          if (i == k) continue;
+          double* row = a + i * kN;
+          const double multiplier = row[k];
+          row[k] = 0.0;
+          for (int j = 0; j < kN; ++j) row[j] -= multiplier * pivot_row[j];
+        }
       }
     }
   }
