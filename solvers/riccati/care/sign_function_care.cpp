@@ -30,15 +30,38 @@ constexpr double kTryNewtonSchulz = 0.1;
 // the quadrotor subsystems); above it the least-squares extraction is run.
 constexpr double kFastExtractionResidual = 1e-13;
 
+// Quadrant (i, j) of a 2n x 2n matrix and the top / bottom n rows of a
+// 2n x n one, as fixed-size blocks when N is fixed: Eigen then unrolls and
+// vectorises the expressions on them, where with the run-time size n it
+// builds generic loops (most of a Newton–Schulz step's own instructions,
+// callgrind on the 10 s Cobra).
+template <int N, class Mat>
+auto quadrant(Mat& Z, int i, int j) {
+  if constexpr (N == Eigen::Dynamic) {
+    const auto n = Z.rows() / 2;
+    return Z.block(i * n, j * n, n, n);
+  } else {
+    return Z.template block<N, N>(i * N, j * N);
+  }
+}
+template <int N, class Mat>
+auto half_rows(Mat& basis, int i) {
+  if constexpr (N == Eigen::Dynamic) {
+    const auto n = basis.rows() / 2;
+    return basis.middleRows(i * n, n);
+  } else {
+    return basis.template middleRows<N>(i * N);
+  }
+}
+
 }  // namespace
 
 // E, F, G: the Hamiltonian part of Z = [[E, F], [G, -E^T]] (F, G symmetric).
 template <int N>
 void SignFunctionCare<N>::read_hamiltonian_blocks() {
-  const auto n = E_.rows();
-  E_ = 0.5 * (Z_.topLeftCorner(n, n) - Z_.bottomRightCorner(n, n).transpose());
-  F_ = 0.5 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
-  G_ = 0.5 * (Z_.bottomLeftCorner(n, n) + Z_.bottomLeftCorner(n, n).transpose());
+  E_ = 0.5 * (quadrant<N>(Z_, 0, 0) - quadrant<N>(Z_, 1, 1).transpose());
+  F_ = 0.5 * (quadrant<N>(Z_, 0, 1) + quadrant<N>(Z_, 0, 1).transpose());
+  G_ = 0.5 * (quadrant<N>(Z_, 1, 0) + quadrant<N>(Z_, 1, 0).transpose());
 }
 
 // One scaled Newton step Z <- (c Z + Z^-1 / c) / 2, c = |det Z|^(-1/2n)
@@ -86,23 +109,22 @@ double SignFunctionCare<N>::square_minus_identity() {
 // this Z); returns ||Z_new - Z||_1.
 template <int N>
 double SignFunctionCare<N>::newton_schulz_step() {
-  const auto n = E_.rows();
   // Z (Z^2 - I) = [[E M + F K, E N + F M^T], [G M - E^T K, -(E M + F K)^T]]
   multiply(product_, E_, M_);
   multiply_add(product_, F_, K_);
-  Z_next_.topLeftCorner(n, n) = -0.5 * product_;
-  Z_next_.bottomRightCorner(n, n) = 0.5 * product_.transpose();
+  quadrant<N>(Z_next_, 0, 0) = -0.5 * product_;
+  quadrant<N>(Z_next_, 1, 1) = 0.5 * product_.transpose();
   multiply(product_, E_, N_);
   multiply_add(product_, F_, M_.transpose());
-  Z_next_.topRightCorner(n, n) = -0.25 * (product_ + product_.transpose());
+  quadrant<N>(Z_next_, 0, 1) = -0.25 * (product_ + product_.transpose());
   multiply(product_, G_, M_);
   multiply_subtract(product_, E_.transpose(), K_);
-  Z_next_.bottomLeftCorner(n, n) = -0.25 * (product_ + product_.transpose());
+  quadrant<N>(Z_next_, 1, 0) = -0.25 * (product_ + product_.transpose());
   const double change = Z_next_.template lpNorm<1>();
-  Z_.topLeftCorner(n, n) = E_ + Z_next_.topLeftCorner(n, n);
-  Z_.topRightCorner(n, n) = F_ + Z_next_.topRightCorner(n, n);
-  Z_.bottomLeftCorner(n, n) = G_ + Z_next_.bottomLeftCorner(n, n);
-  Z_.bottomRightCorner(n, n) = -Z_.topLeftCorner(n, n).transpose();
+  quadrant<N>(Z_, 0, 0) = E_ + quadrant<N>(Z_next_, 0, 0);
+  quadrant<N>(Z_, 0, 1) = F_ + quadrant<N>(Z_next_, 0, 1);
+  quadrant<N>(Z_, 1, 0) = G_ + quadrant<N>(Z_next_, 1, 0);
+  quadrant<N>(Z_, 1, 1) = -quadrant<N>(Z_, 0, 0).transpose();
   return change;
 }
 
@@ -156,13 +178,12 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
 template <int N>
 double SignFunctionCare<N>::extract_root(double s, MatN& X) {
   // s = +1: stabilising root, null space of W + I; s = -1: anti-stabilising, of W - I.
-  const auto n = X.rows();
-  basis_.topRows(n) = Z_.topRightCorner(n, n);
-  basis_.bottomRows(n) = Z_.bottomRightCorner(n, n);
-  basis_.bottomRows(n).diagonal().array() += s;
-  rhs_.topRows(n) = -Z_.topLeftCorner(n, n);
-  rhs_.topRows(n).diagonal().array() -= s;
-  rhs_.bottomRows(n) = -Z_.bottomLeftCorner(n, n);
+  half_rows<N>(basis_, 0) = quadrant<N>(Z_, 0, 1);
+  half_rows<N>(basis_, 1) = quadrant<N>(Z_, 1, 1);
+  half_rows<N>(basis_, 1).diagonal().array() += s;
+  half_rows<N>(rhs_, 0) = -quadrant<N>(Z_, 0, 0);
+  half_rows<N>(rhs_, 0).diagonal().array() -= s;
+  half_rows<N>(rhs_, 1) = -quadrant<N>(Z_, 1, 0);
   const double conditioning = least_squares_solve(basis_, rhs_, X, qr_);
   work_ = 0.5 * (X + X.transpose());
   X = work_;
@@ -173,11 +194,10 @@ double SignFunctionCare<N>::extract_root(double s, MatN& X) {
 // rcond of W12, 0 if W12 is singular (the roots are then unspecified).
 template <int N>
 double SignFunctionCare<N>::extract_roots_from_top_blocks(const CareOptions& options) {
-  const auto n = stabilizing_.rows();
-  work_ = Z_.topRightCorner(n, n);
+  work_ = quadrant<N>(Z_, 0, 1);
   const double rcond = invert_with_reciprocal_condition(work_, w12_inverse_, lu_top_);
   if (!(rcond >= options.min_rcond_u11)) return rcond;
-  residual_ = Z_.topLeftCorner(n, n);
+  residual_ = quadrant<N>(Z_, 0, 0);
   residual_.diagonal().array() += 1.0;
   multiply(work_, w12_inverse_, residual_);  // W12^-1 (W11 + I)
   stabilizing_ = -0.5 * (work_ + work_.transpose());
@@ -202,14 +222,14 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   stabilizing_.resize(n, n);
   anti_stabilizing_.resize(n, n);
   // H = [[A, -S], [-Q, -A^T]]
-  Z_.topLeftCorner(n, n) = A;
-  Z_.topRightCorner(n, n) = -S;
-  Z_.bottomLeftCorner(n, n) = -Q;
-  Z_.bottomRightCorner(n, n) = -A.transpose();
+  quadrant<N>(Z_, 0, 0) = A;
+  quadrant<N>(Z_, 0, 1) = -S;
+  quadrant<N>(Z_, 1, 0) = -Q;
+  quadrant<N>(Z_, 1, 1) = -A.transpose();
   SignCareReport report;
   if (!iterate_sign(report, options)) return report;
   inverse_root_gap_.resize(n, n);
-  inverse_root_gap_ = -0.25 * (Z_.topRightCorner(n, n) + Z_.topRightCorner(n, n).transpose());
+  inverse_root_gap_ = -0.25 * (quadrant<N>(Z_, 0, 1) + quadrant<N>(Z_, 0, 1).transpose());
   report.basis_conditioning = extract_roots_from_top_blocks(options);
   bool accepted =
       report.basis_conditioning >= options.min_rcond_u11 && stabilizing_.allFinite() && anti_stabilizing_.allFinite();
