@@ -5,18 +5,37 @@
 // cache-blocked GEMM kernel, which spends more on packing than on arithmetic;
 // the coefficient-based lazy product is ~3x faster there (measured in the
 // sign-function CARE). Dynamic sizes keep the cache-blocked kernel.
-// The runtime-dispatched 6 x 6 product (dense/kernels/kernel_dispatch.hpp) is
-// not used here: its indirect call costs what AVX2 saves at this size
-// (bench_riccati_core kernels:<set>/multiply-6x6 against inline/multiply-6x6:
-// 21.2 ns AVX2 + FMA, 22.4 ns baseline, 21.0 ns inline; bench/README.md).
+// Plain column-major 6 x 6 operands (no transpose, no block) go through the
+// runtime-dispatched kernels (dense/kernels/kernel_dispatch.hpp): alone, a
+// product costs the same either way (bench_riccati_core
+// kernels:<set>/multiply-6x6 against inline/multiply-6x6, ~20 ns), but in the
+// dependent chains of the exponential and of the Newton–Schulz steps the
+// AVX2 + FMA product is faster: expm-6x6 0.75, the orientation warm step
+// 0.92, the 10 s Cobra 0.93 (bench/README.md, "6 x 6 products through the
+// kernel table"). Other fixed-size operands keep Eigen's inline lazy product.
 
 #include <Eigen/Core>
+#include <type_traits>
+
+#include "solvers/riccati/dense/kernels/kernel_dispatch.hpp"
 
 namespace qsddre::riccati {
 
+namespace detail {
+/// Whether dst, a and b are all plain column-major 6 x 6 matrices: the
+/// operands of the runtime-dispatched kernels (kernel_dispatch.hpp).
+template <class Dst, class Lhs, class Rhs>
+constexpr bool dispatched_6x6() {
+  using Plain = Eigen::Matrix<double, 6, 6>;
+  return std::is_same_v<Dst, Plain> && std::is_same_v<Lhs, Plain> && std::is_same_v<Rhs, Plain>;
+}
+}  // namespace detail
+
 template <class Dst, class Lhs, class Rhs>
 void multiply(Dst& dst, const Lhs& a, const Rhs& b) {
-  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
+  if constexpr (detail::dispatched_6x6<Dst, Lhs, Rhs>())
+    kernels::active_kernels().multiply_6(dst.data(), a.data(), b.data());
+  else if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
     dst.noalias() = a * b;
   else
     dst.noalias() = a.lazyProduct(b);
@@ -25,7 +44,9 @@ void multiply(Dst& dst, const Lhs& a, const Rhs& b) {
 /// dst += a * b (no aliasing), with the same choice of kernel as multiply().
 template <class Dst, class Lhs, class Rhs>
 void multiply_add(Dst& dst, const Lhs& a, const Rhs& b) {
-  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
+  if constexpr (detail::dispatched_6x6<Dst, Lhs, Rhs>())
+    kernels::active_kernels().multiply_add_6(dst.data(), a.data(), b.data());
+  else if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
     dst.noalias() += a * b;
   else
     dst.noalias() += a.lazyProduct(b);
@@ -34,7 +55,9 @@ void multiply_add(Dst& dst, const Lhs& a, const Rhs& b) {
 /// dst -= a * b (no aliasing), with the same choice of kernel as multiply().
 template <class Dst, class Lhs, class Rhs>
 void multiply_subtract(Dst& dst, const Lhs& a, const Rhs& b) {
-  if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
+  if constexpr (detail::dispatched_6x6<Dst, Lhs, Rhs>())
+    kernels::active_kernels().multiply_subtract_6(dst.data(), a.data(), b.data());
+  else if constexpr (Dst::RowsAtCompileTime == Eigen::Dynamic)
     dst.noalias() -= a * b;
   else
     dst.noalias() -= a.lazyProduct(b);

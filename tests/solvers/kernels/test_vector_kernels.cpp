@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 
 #include "solvers/riccati/dense/kernels/kernel_dispatch.hpp"
 #include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/quadrotor_problems.hpp"
 #include "tests/support/random_matrices.hpp"
@@ -226,6 +228,45 @@ TEST_F(VectorKernels, ProductsMeetTheErrorBound) {
                       .all())
           << k::to_string(set);
     }
+  }
+}
+
+// small_product.hpp routes plain 6 x 6 operands through the active set (bit
+// for bit its kernel's result), and computes every other shape (a transposed
+// operand, 12 x 12) within the same classical bound as the kernels.
+TEST_F(VectorKernels, SmallProductsUseTheActiveSetForPlain6x6Operands) {
+  std::mt19937 rng(31);
+  std::normal_distribution<double> gauss;
+  using Mat = Eigen::Matrix<double, 6, 6>;
+  Mat a, b, c;
+  for (Mat* m : {&a, &b, &c})
+    for (double& x : m->reshaped()) x = gauss(rng);
+  const auto same_bits = [](const Mat& x, const Mat& y) {
+    return std::memcmp(x.data(), y.data(), sizeof(double) * 36) == 0;
+  };
+  for (k::KernelSet set : k::supported_kernel_sets()) {
+    k::set_kernel_set(set);
+    const k::KernelTable& kernels = k::active_kernels();
+    Mat expected, dst;
+    kernels.multiply_6(expected.data(), a.data(), b.data());
+    qr::multiply(dst, a, b);
+    EXPECT_TRUE(same_bits(dst, expected)) << k::to_string(set);
+    expected = dst = c;
+    kernels.multiply_add_6(expected.data(), a.data(), b.data());
+    qr::multiply_add(dst, a, b);
+    EXPECT_TRUE(same_bits(dst, expected)) << k::to_string(set);
+    expected = dst = c;
+    kernels.multiply_subtract_6(expected.data(), a.data(), b.data());
+    qr::multiply_subtract(dst, a, b);
+    EXPECT_TRUE(same_bits(dst, expected)) << k::to_string(set);
+    // Not a plain operand: Eigen's product. It and the reference are each within
+    // gamma_7 (|a^T| |b|) of the exact product, so within twice that of each other.
+    const double gamma = 7 * kUnitRoundoff / (1 - 7 * kUnitRoundoff);
+    qr::multiply(dst, a.transpose(), b);
+    EXPECT_TRUE(
+        ((dst - a.transpose() * b).cwiseAbs().array() <= 2 * gamma * (a.transpose().cwiseAbs() * b.cwiseAbs()).array())
+            .all())
+        << k::to_string(set);
   }
 }
 

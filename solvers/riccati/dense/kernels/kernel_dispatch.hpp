@@ -1,7 +1,6 @@
 #pragma once
 // Runtime choice of the small fixed-size kernels (Gauss–Jordan inverses and
-// solves; 6 x 6 products, measured in bench_riccati_core but not used by
-// small_product.hpp, where the indirect call costs what AVX2 saves) between a baseline build (x86-64 SSE2, or whatever
+// solves; the plain 6 x 6 products of small_product.hpp) between a baseline build (x86-64 SSE2, or whatever
 // the project is compiled for) and an AVX2 + FMA build, by CPUID, once per
 // process. Both are compiled from one body (small_kernels_body.inc) on raw
 // double storage, so no public type or Eigen header is ever compiled with
