@@ -33,8 +33,8 @@ constexpr double kFastExtractionResidual = 1e-13;
 // Quadrant (i, j) of a 2n x 2n matrix and the top / bottom n rows of a
 // 2n x n one, as fixed-size blocks when N is fixed: Eigen then unrolls and
 // vectorises the expressions on them, where with the run-time size n it
-// builds generic loops (most of a Newton–Schulz step's own instructions,
-// callgrind on the 10 s Cobra).
+// builds generic loops (the effect, with the same session's other per-step
+// changes: bench/README.md, "6 x 6 products through the kernel table").
 template <int N, class Mat>
 auto quadrant(Mat& Z, int i, int j) {
   if constexpr (N == Eigen::Dynamic) {

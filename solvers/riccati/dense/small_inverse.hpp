@@ -42,8 +42,8 @@ struct SmallInverseReport {
 namespace detail {
 // std::frexp(x, &exponent) read off the bits where x is normal (the same
 // mantissa in [0.5, 1) and exponent), std::frexp itself otherwise. The
-// library call is not inlined, and one per pivot was ~15 % of a 12 x 12
-// inverse on the sign iteration's path (callgrind, the 10 s Cobra).
+// library call is not inlined: one per pivot was 4 % of the instructions of
+// the sign iteration's 12 x 12 inverses (callgrind, the 10 s Cobra).
 inline double split_binary_exponent(double x, int& exponent) {
   const auto bits = std::bit_cast<std::uint64_t>(x);
   const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
