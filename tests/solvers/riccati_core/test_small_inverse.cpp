@@ -86,7 +86,7 @@ TEST(SmallInverse, BinaryExponentSplitEqualsFrexp) {
   std::mt19937_64 rng(29);
   for (int i = 0; i < 10000; ++i) {  // random bit patterns: every exponent, sign and mantissa
     const double x = std::bit_cast<double>(rng());
-    if (std::isfinite(x)) values.push_back(std::abs(x));
+    if (std::isfinite(x)) values.push_back(x);  // either sign: the sign bit is kept
   }
   for (const double x : values) {
     int expected_exponent = 0, exponent = 0;
@@ -105,8 +105,10 @@ TEST(SmallInverse, LogDeterminantOfSubnormalPivots) {
   A(4, 4) = tiny;
   const auto report = invert_in_place(A);
   ASSERT_FALSE(report.singular);
-  // log of a subnormal: exact to the rounding of two logs of size 714.
-  EXPECT_NEAR(report.log_abs_determinant, 2.0 * std::log(tiny), 1e-13 * 2.0 * std::abs(std::log(tiny)));
+  // Both sides are sums of a few correctly rounded terms of size ~700 (logs,
+  // exponent * ln 2): a few u of 1428 each, so 8 u relative covers both.
+  EXPECT_NEAR(report.log_abs_determinant, 2.0 * std::log(tiny),
+              8 * std::numeric_limits<double>::epsilon() * 2.0 * std::abs(std::log(tiny)));
 }
 
 TEST(SmallInverse, PivotingHandlesAZeroLeadingEntry) {

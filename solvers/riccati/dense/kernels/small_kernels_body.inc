@@ -126,15 +126,7 @@ int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, doubl
   constexpr int kVectors = kN / kLanes;
   constexpr int kNext = k + 1 < kN ? k + 1 : k;  // column read for the next pivot
   constexpr int kNextVector = kNext / kLanes, kNextLane = kNext % kLanes;
-  int p = k;
-  double largest = __builtin_fabs(column[k]);
-  for (int i = k + 1; i < kN; ++i) {  // pivot_row_index's choice, on the column copy
-    const double candidate = __builtin_fabs(column[i]);
-    if (candidate > largest) {
-      largest = candidate;
-      p = i;
-    }
-  }
+  const int p = pivot_row_index<kN, 1, 0>(column, k);  // on the column copy
   row_of_pivot[k] = p;
   if (p != k) {
     swap_rows<kN, kLanes>(a + k * kN, a + p * kN);
