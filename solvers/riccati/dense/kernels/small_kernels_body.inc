@@ -119,7 +119,12 @@ constexpr bool kUnrolledPivots = false;
 // k + 1 .. kN - 1: k is a compile-time constant, so column k + 1 is taken out
 // of the updated vectors by a fixed lane (column[i] = a(i, k) on entry)
 // instead of being read back from the rows just stored, which the store
-// buffer cannot forward to a scalar load without a stall.
+// buffer cannot forward to a scalar load without a stall. Its loops are
+// unrolled by pragma: GCC 12 at -O3 left them rolled from about the fifth
+// pivot on, with q[] and lane[] on the stack, and every pivot-row vector
+// stored as two 16-byte halves and reloaded whole (a failed store
+// forwarding). Unrolled, the 12 x 12 inverse alone ran 0.66x the time
+// (scratch timing of the kernel on 64 random matrices; bench/README.md).
 template <int kN, int kLanes, int k>
 int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, double* column) {
   using Vector = typename VectorOf<kLanes>::type;
@@ -139,21 +144,21 @@ int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, doubl
   const bool scale_by_reciprocal = __builtin_fabs(pivot) >= 2.2250738585072014e-308;  // DBL_MIN
   double* pivot_row = a + k * kN;
   Vector q[kVectors], lane[kVectors];
-  for (int c = 0; c < kVectors; ++c)
+  _Pragma("GCC unroll 16") for (int c = 0; c < kVectors; ++c)
     for (int l = 0; l < kLanes; ++l) lane[c][l] = c * kLanes + l;
   const double column_index = k;
-  for (int c = 0; c < kVectors; ++c) {
+  _Pragma("GCC unroll 16") for (int c = 0; c < kVectors; ++c) {
     load(q[c], pivot_row + c * kLanes);
     q[c] = scale_by_reciprocal ? q[c] * inverse_pivot : q[c] / pivot;
     q[c] = lane[c] == column_index ? Vector{} + inverse_pivot : q[c];
   }
   double next_column[kN];
-  for (int i = 0; i < kN; ++i) {
+  _Pragma("GCC unroll 16") for (int i = 0; i < kN; ++i) {
     if (i == k) continue;
     double* row = a + i * kN;
     const double multiplier = column[i];
     const Vector entry_k = Vector{} - multiplier * inverse_pivot;
-    for (int c = 0; c < kVectors; ++c) {
+    _Pragma("GCC unroll 16") for (int c = 0; c < kVectors; ++c) {
       Vector updated;
       load(updated, row + c * kLanes);
       updated -= multiplier * q[c];
@@ -162,7 +167,7 @@ int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, doubl
       if (c == kNextVector) next_column[i] = updated[kNextLane];
     }
   }
-  for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kLanes, q[c]);
+  _Pragma("GCC unroll 16") for (int c = 0; c < kVectors; ++c) store(pivot_row + c * kLanes, q[c]);
   if constexpr (k + 1 < kN) {
     next_column[k] = q[kNextVector][kNextLane];
     return gauss_jordan_vector_step<kN, kLanes, k + 1>(a, pivots, row_of_pivot, next_column);
