@@ -77,10 +77,9 @@ SmallInverseReport SignFunctionCare<N>::newton_step(double& change) {
   const SmallInverseReport inverse = invert_with_pivots(Z_, Z_next_, lu_);  // Z_next_ = Z^-1
   if (inverse.singular) return inverse;
   const double scale = std::exp(-inverse.log_abs_determinant / static_cast<double>(Z_.rows()));
-  Z_next_ *= 0.5 / scale;
-  Z_next_ += (0.5 * scale) * Z_;
+  Z_next_ = Z_next_ * (0.5 / scale) + (0.5 * scale) * Z_;  // one pass
   change = (Z_next_ - Z_).template lpNorm<1>();
-  Z_.swap(Z_next_);
+  Z_ = Z_next_;  // a copy: swapping fixed-size matrices exchanges their entries
   return inverse;
 }
 

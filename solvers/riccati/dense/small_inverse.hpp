@@ -53,9 +53,15 @@ inline double split_binary_exponent(double x, int& exponent) {
 }
 
 // The pivot bookkeeping both eliminations share: min/max |pivot| and
-// log|det| = log(mantissa product) + exponent sum * ln 2, the product
-// renormalised by frexp (split_binary_exponent) at every pivot (no overflow or underflow; one log
-// per elimination instead of one per pivot).
+// log|det| = log(mantissa product) + exponent sum * ln 2, with one log per
+// elimination instead of one per pivot. Each pivot is split into its
+// mantissa in [0.5, 1) and exponent (split_binary_exponent) on its own, so
+// the splits do not wait on each other; the product of k mantissas stays in
+// [2^-k, 1), normal for the fixed sizes this serves (report_of_pivots), and
+// is renormalised once at the end. Scaling by powers of two is exact, so the
+// result equals that of renormalising the running product at every pivot,
+// bit for bit for normal pivots (and is more accurate for subnormal ones,
+// whose product with the running mantissa would round in the subnormal range).
 class PivotRecord {
  public:
   PivotRecord() { report_.min_abs_pivot = std::numeric_limits<double>::infinity(); }
@@ -70,14 +76,17 @@ class PivotRecord {
     report_.min_abs_pivot = std::min(report_.min_abs_pivot, abs_pivot);
     report_.max_abs_pivot = std::max(report_.max_abs_pivot, abs_pivot);
     int exponent = 0;
-    mantissa_product_ = split_binary_exponent(mantissa_product_ * abs_pivot, exponent);
+    mantissa_product_ *= split_binary_exponent(abs_pivot, exponent);
     exponent_sum_ += exponent;
     return true;
   }
   [[nodiscard]] SmallInverseReport report() const {
     SmallInverseReport report = report_;
-    if (!report.singular)
-      report.log_abs_determinant = std::log(mantissa_product_) + static_cast<double>(exponent_sum_) * std::log(2.0);
+    if (!report.singular) {
+      int exponent = 0;
+      const double mantissa = split_binary_exponent(mantissa_product_, exponent);
+      report.log_abs_determinant = std::log(mantissa) + static_cast<double>(exponent_sum_ + exponent) * std::log(2.0);
+    }
     return report;
   }
 
@@ -99,6 +108,7 @@ namespace inline_kernels {
 // accepted (count == kN) or at the unusable pivots[count].
 template <int kN>
 SmallInverseReport report_of_pivots(const double* pivots, int count) {
+  static_assert(kN < 1000, "PivotRecord: the product of kN + 1 mantissas (>= 2^-(kN + 1)) must stay normal");
   PivotRecord record;
   for (int k = 0; k < count; ++k) record.add(pivots[k]);
   if (count < kN) record.add(pivots[count]);

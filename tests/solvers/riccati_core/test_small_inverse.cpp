@@ -111,6 +111,23 @@ TEST(SmallInverse, LogDeterminantOfSubnormalPivots) {
               8 * std::numeric_limits<double>::epsilon() * 2.0 * std::abs(std::log(tiny)));
 }
 
+// 40 pivots of 2^-100 * 0.75: the determinant (~1e-1210) is far below the
+// double range, the mantissa product (0.75^40 ~ 1e-5) is not; log|det| =
+// 40 (log 0.75 - 100 ln 2) in closed form.
+TEST(SmallInverse, LogDeterminantBeyondTheDoubleRange) {
+  constexpr int kN = 40;
+  const double pivot = 0.75 * std::ldexp(1.0, -100);
+  Eigen::Matrix<double, kN, kN> A = pivot * Eigen::Matrix<double, kN, kN>::Identity();
+  A(0, kN - 1) = 1.0;  // off-diagonal: a real elimination, the same pivots
+  const auto report = invert_in_place(A);
+  ASSERT_FALSE(report.singular);
+  const double expected = kN * (std::log(0.75) - 100.0 * std::log(2.0));
+  // A few correctly rounded terms of size ~2800 on each side: 8 u relative.
+  EXPECT_NEAR(report.log_abs_determinant, expected, 8 * std::numeric_limits<double>::epsilon() * std::abs(expected));
+  EXPECT_EQ(report.min_abs_pivot, pivot);
+  EXPECT_EQ(report.max_abs_pivot, pivot);
+}
+
 TEST(SmallInverse, PivotingHandlesAZeroLeadingEntry) {
   Eigen::Matrix<double, 3, 3> A;
   A << 0, 1, 2, 1, 0, 3, 4, -3, 8;  // a(0,0) = 0: needs a row interchange
