@@ -83,11 +83,25 @@ SmallInverseReport SignFunctionCare<N>::newton_step(double& change) {
   return inverse;
 }
 
-// M, N, K of Z^2 - I from the Hamiltonian part E, F, G of Z; returns
+// Z from its Hamiltonian blocks E, F, G (read_hamiltonian_blocks() reversed).
+template <int N>
+void SignFunctionCare<N>::write_hamiltonian_blocks() {
+  quadrant<N>(Z_, 0, 0) = E_;
+  quadrant<N>(Z_, 0, 1) = F_;
+  quadrant<N>(Z_, 1, 0) = G_;
+  quadrant<N>(Z_, 1, 1) = -E_.transpose();
+}
+
+// ||Z||_1 (the sum of |entries|, as lpNorm<1>) of Z = [[E, F], [G, -E^T]].
+template <int N>
+double SignFunctionCare<N>::hamiltonian_norm() const {
+  return 2.0 * E_.template lpNorm<1>() + F_.template lpNorm<1>() + G_.template lpNorm<1>();
+}
+
+// M, N, K of Z^2 - I from the Hamiltonian blocks E, F, G of Z; returns
 // ||Z^2 - I||_1 (column sums of [[M, N], [K, M^T]]).
 template <int N>
 double SignFunctionCare<N>::square_minus_identity() {
-  read_hamiltonian_blocks();
   multiply(M_, E_, E_);
   multiply_add(M_, F_, G_);  // M = E^2 + F G - I
   M_.diagonal().array() -= 1.0;
@@ -104,26 +118,28 @@ double SignFunctionCare<N>::square_minus_identity() {
   return norm;
 }
 
-// Z <- Z - Z (Z^2 - I) / 2 on the blocks (needs square_minus_identity() of
-// this Z); returns ||Z_new - Z||_1.
+// Z <- Z - Z (Z^2 - I) / 2 on the blocks E, F, G (needs square_minus_identity()
+// of this Z; Z_ itself is not written: write_hamiltonian_blocks()); returns
+// ||Z_new - Z||_1. The update of each block is symmetric where the block is
+// (F, G: an entry and its mirror are the same sum), so the blocks stay exactly
+// Hamiltonian and reading them back from Z would return them unchanged.
 template <int N>
 double SignFunctionCare<N>::newton_schulz_step() {
   // Z (Z^2 - I) = [[E M + F K, E N + F M^T], [G M - E^T K, -(E M + F K)^T]]
-  multiply(product_, E_, M_);
-  multiply_add(product_, F_, K_);
-  quadrant<N>(Z_next_, 0, 0) = -0.5 * product_;
-  quadrant<N>(Z_next_, 1, 1) = 0.5 * product_.transpose();
-  multiply(product_, E_, N_);
-  multiply_add(product_, F_, M_.transpose());
-  quadrant<N>(Z_next_, 0, 1) = -0.25 * (product_ + product_.transpose());
   multiply(product_, G_, M_);
   multiply_subtract(product_, E_.transpose(), K_);
-  quadrant<N>(Z_next_, 1, 0) = -0.25 * (product_ + product_.transpose());
-  const double change = Z_next_.template lpNorm<1>();
-  quadrant<N>(Z_, 0, 0) = E_ + quadrant<N>(Z_next_, 0, 0);
-  quadrant<N>(Z_, 0, 1) = F_ + quadrant<N>(Z_next_, 0, 1);
-  quadrant<N>(Z_, 1, 0) = G_ + quadrant<N>(Z_next_, 1, 0);
-  quadrant<N>(Z_, 1, 1) = -quadrant<N>(Z_, 0, 0).transpose();
+  delta_ = -0.25 * (product_ + product_.transpose());
+  double change = delta_.template lpNorm<1>();
+  G_ += delta_;  // G is not read below
+  multiply(product_, E_, N_);
+  multiply_add(product_, F_, M_.transpose());
+  delta_f_ = -0.25 * (product_ + product_.transpose());
+  multiply(product_, E_, M_);
+  multiply_add(product_, F_, K_);
+  delta_ = -0.5 * product_;
+  change += 2.0 * delta_.template lpNorm<1>() + delta_f_.template lpNorm<1>();
+  E_ += delta_;
+  F_ += delta_f_;
   return change;
 }
 
@@ -139,20 +155,34 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
   // reach: the sign of a non-normal H has ||Z|| >> 1 (4e3 on the orientation
   // subsystem, so 2n u ||Z||^2 = 5e-8), and stopping there leaves defects far
   // above what the iteration attains (4e-14 on the orientation subsystem).
+  //
+  // Once Z^2 - I is formed, the iterate lives in its blocks E, F, G (the
+  // Newton–Schulz steps update only them) and Z_ is written from them when a
+  // Newton step needs it or the iteration ends.
   const double rounding_level = static_cast<double>(Z_.rows()) * kUnitRoundoff;
   bool final_step = false;
+  bool blocks_hold_z = false;
   double change = std::numeric_limits<double>::infinity();
   for (int k = 0; k < options.max_sign_iterations; ++k) {
     report.iterations = k + 1;
-    const double z_norm = Z_.template lpNorm<1>();
+    const double z_norm = blocks_hold_z ? hamiltonian_norm() : Z_.template lpNorm<1>();
     // Z^2 - I is only worth forming once Newton's steps have become small.
     double involution_defect = std::numeric_limits<double>::infinity();
-    if (change <= kTryNewtonSchulz * z_norm) involution_defect = square_minus_identity();
+    if (change <= kTryNewtonSchulz * z_norm) {
+      if (!blocks_hold_z) read_hamiltonian_blocks();
+      blocks_hold_z = true;
+      involution_defect = square_minus_identity();
+    }
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
       change = newton_schulz_step();
       const double d = involution_defect;
-      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) return true;
+      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) {
+        write_hamiltonian_blocks();
+        return true;
+      }
     } else {
+      if (blocks_hold_z) write_hamiltonian_blocks();
+      blocks_hold_z = false;
       const SmallInverseReport inverse = newton_step(change);
       const double pivot_ratio = inverse.pivot_ratio();
       // Cheap singularity signal (pivot spread of U; the 1-norm rcond
@@ -165,7 +195,10 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       }
     }
     if (!std::isfinite(change)) break;
-    if (final_step) return true;
+    if (final_step) {
+      if (blocks_hold_z) write_hamiltonian_blocks();
+      return true;
+    }
     if (change <= kQuadraticRegime * z_norm) final_step = true;
   }
   report.status = CareStatus::NotConverged;
@@ -215,7 +248,7 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
   const auto n = A.rows();
   Z_.resize(2 * n, 2 * n);
   Z_next_.resize(2 * n, 2 * n);
-  for (MatN* block : {&E_, &F_, &G_, &M_, &N_, &K_, &product_}) block->resize(n, n);
+  for (MatN* block : {&E_, &F_, &G_, &M_, &N_, &K_, &product_, &delta_, &delta_f_}) block->resize(n, n);
   basis_.resize(2 * n, n);
   rhs_.resize(2 * n, n);
   stabilizing_.resize(n, n);

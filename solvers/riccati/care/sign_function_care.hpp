@@ -93,6 +93,8 @@ class SignFunctionCare {
  private:
   bool iterate_sign(SignCareReport& report, const CareOptions& options);
   void read_hamiltonian_blocks();
+  void write_hamiltonian_blocks();
+  [[nodiscard]] double hamiltonian_norm() const;
   SmallInverseReport newton_step(double& change);
   double square_minus_identity();
   double newton_schulz_step();
@@ -104,7 +106,7 @@ class SignFunctionCare {
   Eigen::PartialPivLU<MatH> lu_;  // dynamic size only (invert_with_pivots)
   // Hamiltonian blocks of Z = [[E, F], [G, -E^T]] (F, G symmetric) and of the
   // skew-Hamiltonian Z^2 - I = [[M, N], [K, M^T]] (N, K skew-symmetric)
-  MatN E_, F_, G_, M_, N_, K_, product_;
+  MatN E_, F_, G_, M_, N_, K_, product_, delta_, delta_f_;
   Basis basis_, rhs_;
   Eigen::HouseholderQR<Basis> qr_;    // dynamic size only (least_squares_solve)
   Eigen::PartialPivLU<MatN> lu_top_;  // dynamic size only (invert_with_pivots)
