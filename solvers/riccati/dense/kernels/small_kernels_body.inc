@@ -124,7 +124,8 @@ constexpr bool kUnrolledPivots = false;
 // pivot on, with q[] and lane[] on the stack, and every pivot-row vector
 // stored as two 16-byte halves and reloaded whole (a failed store
 // forwarding). Unrolled, the 12 x 12 inverse alone ran 0.66x the time
-// (scratch timing of the kernel on 64 random matrices; bench/README.md).
+// (scratch timing of the kernel on 64 random matrices; bench/README.md,
+// "Unrolled pivot loops and the Newton–Schulz phase on blocks").
 template <int kN, int kLanes, int k>
 int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, double* column) {
   using Vector = typename VectorOf<kLanes>::type;
