@@ -156,9 +156,10 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
   // subsystem, so 2n u ||Z||^2 = 5e-8), and stopping there leaves defects far
   // above what the iteration attains (4e-14 on the orientation subsystem).
   //
-  // Once Z^2 - I is formed, the iterate lives in its blocks E, F, G (the
-  // Newton–Schulz steps update only them) and Z_ is written from them when a
-  // Newton step needs it or the iteration ends.
+  // After a Newton–Schulz step the iterate lives in its blocks E, F, G (the
+  // steps update only them) and Z_ is written from them when a Newton step
+  // needs it or the iteration ends. A Newton step after blocks were only
+  // read (Z outside the Newton–Schulz ball) inverts Z_ itself, unprojected.
   const double rounding_level = static_cast<double>(Z_.rows()) * kUnitRoundoff;
   bool final_step = false;
   bool blocks_hold_z = false;
@@ -170,11 +171,11 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     double involution_defect = std::numeric_limits<double>::infinity();
     if (change <= kTryNewtonSchulz * z_norm) {
       if (!blocks_hold_z) read_hamiltonian_blocks();
-      blocks_hold_z = true;
       involution_defect = square_minus_identity();
     }
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
       change = newton_schulz_step();
+      blocks_hold_z = true;
       const double d = involution_defect;
       if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) {
         write_hamiltonian_blocks();
