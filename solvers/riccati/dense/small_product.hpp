@@ -6,13 +6,12 @@
 // the coefficient-based lazy product is ~3x faster there (measured in the
 // sign-function CARE). Dynamic sizes keep the cache-blocked kernel.
 // Plain column-major 6 x 6 operands (no transpose, no block) go through the
-// runtime-dispatched kernels (dense/kernels/kernel_dispatch.hpp): alone, a
-// product costs the same either way (bench_riccati_core
-// kernels:<set>/multiply-6x6 against inline/multiply-6x6, ~20 ns), but in the
-// dependent chains of the exponential and of the Newton–Schulz steps the
-// AVX2 + FMA product is faster: expm-6x6 0.75, the orientation warm step
-// 0.92, the 10 s Cobra 0.93 (bench/README.md, "6 x 6 products through the
-// kernel table"). Other fixed-size operands keep Eigen's inline lazy product.
+// runtime-dispatched kernels (dense/kernels/kernel_dispatch.hpp). The AVX2 +
+// FMA product forms all six columns at once by row blocks (15 ns against
+// Eigen's inline 24 ns, bench_riccati_core kernels:avx2_fma/multiply-6x6
+// against inline/multiply-6x6; bench/README.md, "Unrolled pivot loops and the
+// Newton–Schulz phase on blocks"); the baseline set's product costs what
+// Eigen's does. Other fixed-size operands keep Eigen's inline lazy product.
 
 #include <Eigen/Core>
 #include <type_traits>

@@ -292,11 +292,47 @@ int solve_column_major(double* a, double* b, double* pivots) {
   return kN;
 }
 
+// Rows [kRow, kRow + kLanes) of dst (+|-)= a b (see multiply_column_major),
+// every column at once: kN independent accumulators, each the chain of its
+// entry's products in ascending k, so the multiply-adds of different columns
+// overlap instead of waiting on one column's chain.
+template <int kN, int kAccumulate, int kLanes, int kRow>
+inline void multiply_row_block(double* dst, const double* a, const double* b) {
+  using Vector = typename VectorOf<kLanes>::type;
+  Vector a_rows[kN], sum[kN];
+  _Pragma("GCC unroll 16") for (int k = 0; k < kN; ++k) load(a_rows[k], a + k * kN + kRow);
+  _Pragma("GCC unroll 16") for (int j = 0; j < kN; ++j) sum[j] = a_rows[0] * b[j * kN];
+  _Pragma("GCC unroll 16") for (int k = 1; k < kN; ++k)
+    _Pragma("GCC unroll 16") for (int j = 0; j < kN; ++j) sum[j] += a_rows[k] * b[j * kN + k];
+  _Pragma("GCC unroll 16") for (int j = 0; j < kN; ++j) {
+    Vector out;
+    if constexpr (kAccumulate == 0) {
+      out = sum[j];
+    } else {
+      load(out, dst + j * kN + kRow);
+      if constexpr (kAccumulate > 0)
+        out += sum[j];
+      else
+        out -= sum[j];
+    }
+    store(dst + j * kN + kRow, out);
+  }
+}
+
 // dst (+|-)= a b for column-major kN x kN matrices (no aliasing), each entry
 // the sum over k in ascending order (Eigen's coefficient-based product), then
 // added to or subtracted from dst. accumulate: 0 set, +1 add, -1 subtract.
+// 6 x 6 under AVX: by row blocks of 4 and 2 rows, the same operations on
+// every entry (bench_riccati_core, kernels:avx2_fma/multiply-6x6: 0.68 of the
+// column loop; under SSE2 three 2-row blocks ran 1.5x the loop's time, so
+// the baseline keeps the loop).
 template <int kN, int kAccumulate>
 void multiply_column_major(double* dst, const double* a, const double* b) {
+  if constexpr (kN == 6 && kWidth == 4) {
+    multiply_row_block<kN, kAccumulate, 4, 0>(dst, a, b);
+    multiply_row_block<kN, kAccumulate, 2, 4>(dst, a, b);
+    return;
+  }
   for (int j = 0; j < kN; ++j) {
     double column[kN];
     for (int i = 0; i < kN; ++i) column[i] = a[i] * b[j * kN];
