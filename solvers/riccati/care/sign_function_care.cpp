@@ -163,6 +163,10 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
   const double rounding_level = static_cast<double>(Z_.rows()) * kUnitRoundoff;
   bool final_step = false;
   bool blocks_hold_z = false;
+  const auto converged = [&] {  // Z_ current on success
+    if (blocks_hold_z) write_hamiltonian_blocks();
+    return true;
+  };
   double change = std::numeric_limits<double>::infinity();
   for (int k = 0; k < options.max_sign_iterations; ++k) {
     report.iterations = k + 1;
@@ -177,10 +181,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       change = newton_schulz_step();
       blocks_hold_z = true;
       const double d = involution_defect;
-      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) {
-        write_hamiltonian_blocks();
-        return true;
-      }
+      if (std::isfinite(change) && 0.75 * d * d + 0.25 * d * d * d <= rounding_level) return converged();
     } else {
       if (blocks_hold_z) write_hamiltonian_blocks();
       blocks_hold_z = false;
@@ -196,10 +197,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
       }
     }
     if (!std::isfinite(change)) break;
-    if (final_step) {
-      if (blocks_hold_z) write_hamiltonian_blocks();
-      return true;
-    }
+    if (final_step) return converged();
     if (change <= kQuadraticRegime * z_norm) final_step = true;
   }
   report.status = CareStatus::NotConverged;

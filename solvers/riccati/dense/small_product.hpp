@@ -10,8 +10,9 @@
 // FMA product forms all six columns at once by row blocks (15 ns against
 // Eigen's inline 24 ns, bench_riccati_core kernels:avx2_fma/multiply-6x6
 // against inline/multiply-6x6; bench/README.md, "Unrolled pivot loops and the
-// Newton–Schulz phase on blocks"); the baseline set's product costs what
-// Eigen's does. Other fixed-size operands keep Eigen's inline lazy product.
+// Newton–Schulz phase on blocks"); the baseline set's product costs about
+// what Eigen's does (26.6 against 24.5 ns in the same run). Other fixed-size
+// operands keep Eigen's inline lazy product.
 
 #include <Eigen/Core>
 #include <type_traits>
