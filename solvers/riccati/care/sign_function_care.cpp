@@ -157,7 +157,7 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
   // level (2n u), the step just taken is the last one that can change Z.
   // Measured: translation 4 -> 3 steps, orientation unchanged (6); the
   // floor test (kDefectFloor) then saves one more: translation 2, orientation
-  // 5 (6 on 42 % of the benchmark trajectory's samples). A level
+  // 5 (6 on about 43 % of the benchmark trajectory's samples). A level
   // relative to ||Z||^2 (the worst-case rounding of Z^2) would save the
   // orientation's last step too, but it is not a floor the iteration must
   // reach: the sign of a non-normal H has ||Z|| >> 1 (4e3 on the orientation
