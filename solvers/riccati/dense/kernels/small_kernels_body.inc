@@ -292,6 +292,18 @@ int solve_column_major(double* a, double* b, double* pivots) {
   return kN;
 }
 
+// dst = value (kAccumulate 0), dst += value (+1) or dst -= value (-1): the
+// last operation of every product below, on an entry or a vector of them.
+template <int kAccumulate, class T>
+inline void accumulate_into(T& dst, const T& value) {
+  if constexpr (kAccumulate == 0)
+    dst = value;
+  else if constexpr (kAccumulate > 0)
+    dst += value;
+  else
+    dst -= value;
+}
+
 // Rows [kRow, kRow + kLanes) of dst (+|-)= a b (see multiply_column_major),
 // every column at once: kN independent accumulators, each the chain of its
 // entry's products in ascending k, so the multiply-adds of different columns
@@ -306,15 +318,8 @@ inline void multiply_row_block(double* dst, const double* a, const double* b) {
     _Pragma("GCC unroll 16") for (int j = 0; j < kN; ++j) sum[j] += a_rows[k] * b[j * kN + k];
   _Pragma("GCC unroll 16") for (int j = 0; j < kN; ++j) {
     Vector out;
-    if constexpr (kAccumulate == 0) {
-      out = sum[j];
-    } else {
-      load(out, dst + j * kN + kRow);
-      if constexpr (kAccumulate > 0)
-        out += sum[j];
-      else
-        out -= sum[j];
-    }
+    if constexpr (kAccumulate != 0) load(out, dst + j * kN + kRow);
+    accumulate_into<kAccumulate>(out, sum[j]);
     store(dst + j * kN + kRow, out);
   }
 }
@@ -331,20 +336,13 @@ void multiply_column_major(double* dst, const double* a, const double* b) {
   if constexpr (kN == 6 && kWidth == 4) {
     multiply_row_block<kN, kAccumulate, 4, 0>(dst, a, b);
     multiply_row_block<kN, kAccumulate, 2, 4>(dst, a, b);
-    return;
-  }
-  for (int j = 0; j < kN; ++j) {
-    double column[kN];
-    for (int i = 0; i < kN; ++i) column[i] = a[i] * b[j * kN];
-    for (int k = 1; k < kN; ++k)
-      for (int i = 0; i < kN; ++i) column[i] += a[k * kN + i] * b[j * kN + k];
-    for (int i = 0; i < kN; ++i) {
-      if constexpr (kAccumulate == 0)
-        dst[j * kN + i] = column[i];
-      else if constexpr (kAccumulate > 0)
-        dst[j * kN + i] += column[i];
-      else
-        dst[j * kN + i] -= column[i];
+  } else {
+    for (int j = 0; j < kN; ++j) {
+      double column[kN];
+      for (int i = 0; i < kN; ++i) column[i] = a[i] * b[j * kN];
+      for (int k = 1; k < kN; ++k)
+        for (int i = 0; i < kN; ++i) column[i] += a[k * kN + i] * b[j * kN + k];
+      for (int i = 0; i < kN; ++i) accumulate_into<kAccumulate>(dst[j * kN + i], column[i]);
     }
   }
 }
