@@ -35,6 +35,13 @@ the machine. `--check` compares their numbers to within a factor of 10
 (every other character, and every other column, exactly); the report says
 which figures are marked so.
 
+`floor_rounding=COLUMN,COLUMN floor_where=COLUMN:PATTERN` on a block makes
+the cells of the floor_rounding columns rounding figures in the rows that
+match floor_where (in both the committed and the new table): a column that
+holds measurements in most rows and a figure below its reference's own
+floor in some (an error the study itself labels as at the floor) compares
+the measurements exactly and the floor-level cells within a factor of 10.
+
 `--check --only EXP,EXP` compares only the blocks and values that read
 `results/EXP/...` of a named experiment (a test that re-runs a few of a
 report's experiments); every other block and value is listed as "not
@@ -93,12 +100,22 @@ def within_a_decade(old, new):
     return True
 
 
-def tables_agree(old, new, rounding_columns):
+def row_matches(header, cells, floor_where):
+    """True if the row's cell in floor_where's column matches its pattern."""
+    if not floor_where:
+        return False
+    column, pattern = floor_where.split(":", 1)
+    values = dict(zip(header, (c.strip() for c in cells)))
+    return column in values and fnmatch.fnmatchcase(values[column], pattern)
+
+
+def tables_agree(old, new, rounding_columns, floor_columns=frozenset(), floor_where=None):
     """A committed table against this run's: equal, except that cells of
-    rounding_columns need only be within_a_decade."""
+    rounding_columns, and cells of floor_columns in rows matching floor_where
+    in both tables, need only be within_a_decade."""
     if old == new:
         return True
-    if not rounding_columns:
+    if not rounding_columns and not floor_columns:
         return False
     old_rows, new_rows = old.rstrip("\n").split("\n"), new.rstrip("\n").split("\n")
     if len(old_rows) != len(new_rows) or old_rows[0] != new_rows[0]:
@@ -108,10 +125,12 @@ def tables_agree(old, new, rounding_columns):
         o_cells, n_cells = o.strip("|").split("|"), n.strip("|").split("|")
         if len(o_cells) != len(n_cells):
             return False
+        at_floor = row_matches(header, o_cells, floor_where) and row_matches(header, n_cells, floor_where)
         for column, a, b in zip(header, o_cells, n_cells):
             if a == b:
                 continue
-            if column not in rounding_columns or not within_a_decade(a.strip(), b.strip()):
+            rounding = column in rounding_columns or (at_floor and column in floor_columns)
+            if not rounding or not within_a_decade(a.strip(), b.strip()):
                 return False
     return True
 
@@ -199,9 +218,10 @@ def fill(report):
             return f"{start}_(not generated yet: run `./qsddre reproduce` to produce `{rel}`)_\n{end}"
         new = markdown_table(path, opts)
         rounding = set(filter(None, opts.get("rounding", "").split(",")))
+        floor_columns = set(filter(None, opts.get("floor_rounding", "").split(",")))
         if not opts["host"]:
             compared.append(experiment_of(rel))
-            if not tables_agree(old, new, rounding):
+            if not tables_agree(old, new, rounding, floor_columns, opts.get("floor_where")):
                 differences.append(f"{report}: table {rel} {rest.strip()}")
         return start + new + end
 

@@ -3,7 +3,8 @@
 alone; --check compares every block and value not marked `host` with the
 report's text (exit 1 naming the difference); a `host` block keeps its text
 when its CSV is missing and is never compared; --results reads the CSVs from
-another directory; `rounding` figures are compared to within a factor of 10;
+another directory; `rounding` figures (and, with floor_rounding, a column's cells in the rows
+floor_where names) are compared to within a factor of 10;
 --only EXP compares only what reads results/EXP/ and lists the rest as not
 checked (never as agreeing). Each case on a scratch report with hand-written CSVs."""
 import pathlib
@@ -92,6 +93,28 @@ def main():
             ("-2.22e-16", "4496", "2.22e-16", False, "a rounding figure of the other sign"),
         ]:
             report.write_text(rounding_report.format(tag=tag, drift=drift, steps=steps, value=value))
+            r = run("--results", scratch / "results", "--check", report)
+            check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
+
+        # floor_rounding + floor_where: a column's cells are rounding figures
+        # only in the rows the study labels as at its reference's floor; the
+        # same column's measurements elsewhere are compared exactly.
+        (csv_dir / "study.csv").write_text(
+            "setting,error,note\ncoarse,0.00034,\nfine,1.21e-12,error below 100 x reference floor 1.3e-12\n")
+        floor_report = (
+            "<!-- BEGIN csv results/{tag}/study.csv rounding=note floor_rounding=error "
+            "floor_where=note:error*below*reference*floor* -->\n"
+            "| setting | error | note |\n| --- | --- | --- |\n| coarse | {coarse} |  |\n"
+            "| fine | {fine} | {note} |\n<!-- END -->\n"
+        )
+        floor_note = "error below 100 x reference floor 1.3e-12"
+        for coarse, fine, note, agrees, why in [
+            ("0.00034", "1.22e-12", floor_note, True, "a floor-level cell within a factor of 10"),
+            ("0.00034", "2e-11", floor_note, False, "a floor-level cell off by more than 10"),
+            ("0.000341", "1.21e-12", floor_note, False, "a measured cell of the same column"),
+            ("0.00034", "1.22e-12", "", False, "a committed row not labelled at the floor"),
+        ]:
+            report.write_text(floor_report.format(tag=tag, coarse=coarse, fine=fine, note=note))
             r = run("--results", scratch / "results", "--check", report)
             check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
 

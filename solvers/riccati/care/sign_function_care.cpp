@@ -25,6 +25,12 @@ constexpr double kQuadraticRegime = 1e-8;
 // ||Z^2 - I||_1 = 6 (outside the ball: the test was wasted), one of 0.009
 // left 0.09 (inside); on translation 0.06 left 5e-15.
 constexpr double kTryNewtonSchulz = 0.1;
+// A measured ||Z^2 - I||_1 within this factor of the rounding level (2n u)
+// is the floor the iteration attains: another step could not lower it, and
+// would move Z by at most ||Z|| ||Z^2 - I|| / 2 (~30 u relative), so Z is
+// taken as it is. Measured before the last step: orientation 1.4e-14
+// (5.3 x 2n u) at hover, translation 7e-16 (after its second Newton step).
+constexpr double kDefectFloor = 10.0;
 // Residual up to which the roots from W12 alone are kept: the level the
 // least-squares extraction reaches on well-conditioned problems (~1e-15 on
 // the quadrotor subsystems); above it the least-squares extraction is run.
@@ -149,7 +155,9 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
   // ||Z^2 - I||_1 = d, one step leaves Z^2 - I = -3/4 D^2 + D^3/4 (D = Z^2 - I),
   // so its defect is at most 3/4 d^2 + d^3/4; once that bound is at rounding
   // level (2n u), the step just taken is the last one that can change Z.
-  // Measured: translation 4 -> 3 steps, orientation unchanged (6). A level
+  // Measured: translation 4 -> 3 steps, orientation unchanged (6); the
+  // floor test (kDefectFloor) then saves one more: translation 2, orientation
+  // 5 (6 on 42 % of the benchmark trajectory's samples). A level
   // relative to ||Z||^2 (the worst-case rounding of Z^2) would save the
   // orientation's last step too, but it is not a floor the iteration must
   // reach: the sign of a non-normal H has ||Z|| >> 1 (4e3 on the orientation
@@ -176,6 +184,10 @@ bool SignFunctionCare<N>::iterate_sign(SignCareReport& report, const CareOptions
     if (change <= kTryNewtonSchulz * z_norm) {
       if (!blocks_hold_z) read_hamiltonian_blocks();
       involution_defect = square_minus_identity();
+    }
+    if (involution_defect <= kDefectFloor * rounding_level) {  // Z^2 = I to rounding: Z is sign(H)
+      report.iterations = k;
+      return converged();
     }
     if (involution_defect < kSchulzBall) {  // Newton–Schulz: Z <- Z - Z (Z^2 - I) / 2
       change = newton_schulz_step();

@@ -33,17 +33,19 @@
 // of Z also removes the rounding-level departure from structure left by the
 // Newton steps' inverses. The iteration stops after the Newton–Schulz step
 // whose predicted defect (3/4 d^2 + d^3/4 from the defect d before it) is at
-// rounding level, instead of taking one more step to see the update vanish.
+// rounding level, instead of taking one more step to see the update vanish,
+// and without a step once the measured defect is within 10x of that level
+// (Z^2 = I to rounding: Z is sign(H), and a step could not lower the defect).
 //
 // Why it is here: the closed form of Section 5 needs K_ss and the
 // solution E of Eq. (22); with both roots, E = (K_other - K_ss)^-1 exactly
 // (subtracting the two CAREs gives Acl^T D + D Acl - D S D = 0 for
 // D = K_other - K_ss, Acl = A - S K_ss; multiply by D^-1 on both sides), so one
 // sign function replaces the ordered 12 x 12 Schur form, the Schur form of
-// Acl and the Lyapunov solve. On the quadrotor subsystems it takes 3
-// (translation) and 6 (orientation) steps, of which 2 and 3 are Newton steps
-// with a 12 x 12 inverse, and reaches the residual of the balanced Schur
-// method (tests/solvers/riccati_core).
+// Acl and the Lyapunov solve. On the quadrotor subsystems it takes 2
+// (translation) and 5-6 (orientation) steps, of which 2 and 3 are Newton
+// steps with a 12 x 12 inverse, and reaches the residual of the balanced
+// Schur method (tests/solvers/riccati_core).
 //
 // Failure is reported, never guessed: an eigenvalue on (or close to) the
 // imaginary axis makes Z singular or stops convergence; the caller then runs

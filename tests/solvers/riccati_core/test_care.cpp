@@ -312,6 +312,36 @@ TEST(CareSign, FixedSizeQuadrotorRootsMatchAndConvergeQuickly) {
   }
 }
 
+// The stopping rules (sign_function_care.cpp) save the steps that cannot
+// change Z: translation reaches Z^2 = I to rounding after its 2 Newton steps,
+// orientation after 3 Newton and 2 Newton–Schulz steps at hover, and along the
+// trajectory needs at most one Newton–Schulz step more. A rule that takes a
+// step past the defect floor (or one that stops before it) fails here; the
+// roots' accuracy at these counts is the test above.
+TEST(CareSign, StopsAtTheDefectFloorWithoutAWastedStep) {
+  const struct {
+    const char* name;
+    qsddre::riccati::SubsystemProblem problem;
+    int max_steps;
+  } cases[] = {
+      {"translation", qsddre::testing::translation_problem(), 2},
+      {"orientation at hover", qsddre::testing::orientation_hover(), 5},
+      {"orientation at t = 0.7 s", qsddre::testing::orientation_along_trajectory(0.7), 6},
+      {"orientation at t = 2.3 s", qsddre::testing::orientation_along_trajectory(2.3), 6},
+  };
+  for (const auto& c : cases) {
+    const Eigen::Matrix<double, 6, 6> S = qsddre::testing::input_weight_s(c.problem.B, c.problem.R);
+    SignFunctionCare<6> sign;
+    const auto report = sign.solve(c.problem.A, S, c.problem.Q, CareOptions{});
+    ASSERT_TRUE(report.ok()) << c.name << ": " << report.message;
+    EXPECT_LE(report.iterations, c.max_steps) << c.name;
+    EXPECT_GE(report.iterations, 2) << c.name << ": no Hamiltonian here is its own sign";
+    // Rounding level, as the balanced Schur method reaches on these problems.
+    EXPECT_LT(std::max(report.stabilizing_relative_residual, report.anti_stabilizing_relative_residual), 1e-13)
+        << c.name;
+  }
+}
+
 // Both extraction routes against the analytic roots: the top-block formulas
 // (X+ = -W12^-1 (W11 + I), X- = X+ + 2 W12^-1) on a well-conditioned problem,
 // and the least-squares route when W12 = -2 (X+ - X-)^-1 is ill-conditioned:
