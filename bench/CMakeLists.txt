@@ -24,5 +24,7 @@ qsddre_add_bench(bench_riccati_core SOURCES bench_riccati_core.cpp bench_riccati
   LIBS qsddre_test_support ${QSDDRE_BENCH_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_bench(bench_integrators SOURCES bench_integrators.cpp LIBS qsddre_test_support)
 qsddre_add_bench(bench_matrix_exponential SOURCES bench_matrix_exponential.cpp LIBS qsddre_test_support)
+# A measured lead: the doubling algorithm for both CARE roots against the sign function.
+qsddre_add_bench(bench_care_doubling SOURCES bench_care_doubling.cpp LIBS qsddre_test_support)
 qsddre_add_bench(bench_controllers SOURCES bench_controllers.cpp LIBS qsddre::experiments)
 qsddre_add_bench(bench_campaign SOURCES bench_campaign.cpp LIBS qsddre::experiments)
