@@ -171,8 +171,10 @@ void accuracy_against_schur(benchmark::State& state) {
       anti.root = rc::RootSign::AntiStabilizing;
       Eigen::MatrixXd x_plus(6, 6), x_minus(6, 6);
       if (!care.solve_schur(in.A, in.S, in.Q, {}, x_plus).ok() ||
-          !care.solve_schur(in.A, in.S, in.Q, anti, x_minus).ok())
-        state.SkipWithError("the Schur reference failed");
+          !care.solve_schur(in.A, in.S, in.Q, anti, x_minus).ok()) {
+        state.SkipWithError("the Schur reference failed on a trajectory sample");
+        return;
+      }
       const Eigen::MatrixXd gap_inverse = (x_minus - x_plus).inverse();
       const RootPair roots = care_by_doubling(in, kGamma);
       rc::SignFunctionCare<6> sign;
