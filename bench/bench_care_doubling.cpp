@@ -50,7 +50,7 @@ const std::vector<CareInput>& trajectory_samples() {
     std::vector<CareInput> out;
     for (int k = 0; k < 4000; ++k) {
       const auto p = qsddre::testing::orientation_along_trajectory(1e-3 * k);
-      out.push_back({p.A, p.B * p.R.inverse() * p.B.transpose(), p.Q});
+      out.push_back({p.A, qsddre::testing::input_weight_s(p.B, p.R), p.Q});
     }
     return out;
   }();
@@ -88,10 +88,11 @@ void doubling_step(Mat6& E, Mat6& G, Mat6& H, double* relative_change) {
 
 RootPair care_by_doubling(const CareInput& in, double gamma) {
   const Mat6 identity = Mat6::Identity();
-  Mat6 shifted_inverse = in.A - gamma * identity, q_shifted, w, w_inverse, s_w;
+  const Mat6 shifted = in.A - gamma * identity;  // A_g
+  Mat6 shifted_inverse = shifted, q_shifted, w, w_inverse, s_w;
   rc::invert_in_place(shifted_inverse);  // A_g^-1
   rc::multiply(q_shifted, in.Q, shifted_inverse);
-  w = (in.A - gamma * identity).transpose();
+  w = shifted.transpose();
   rc::multiply_add(w, q_shifted, in.S);  // W = A_g^T + Q A_g^-1 S
   w_inverse = w;
   rc::invert_in_place(w_inverse);

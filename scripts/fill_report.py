@@ -219,9 +219,13 @@ def fill(report):
         new = markdown_table(path, opts)
         rounding = set(filter(None, opts.get("rounding", "").split(",")))
         floor_columns = set(filter(None, opts.get("floor_rounding", "").split(",")))
+        floor_where = opts.get("floor_where")
+        if bool(floor_columns) != bool(floor_where) or (floor_where and ":" not in floor_where):
+            sys.exit(f"fill_report: {report}: table {rel}: floor_rounding=COLUMN,... and "
+                     f"floor_where=COLUMN:PATTERN must be given together (got {rest.strip()})")
         if not opts["host"]:
             compared.append(experiment_of(rel))
-            if not tables_agree(old, new, rounding, floor_columns, opts.get("floor_where")):
+            if not tables_agree(old, new, rounding, floor_columns, floor_where):
                 differences.append(f"{report}: table {rel} {rest.strip()}")
         return start + new + end
 

@@ -118,6 +118,14 @@ def main():
             r = run("--results", scratch / "results", "--check", report)
             check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
 
+        # floor_rounding without floor_where (a typo would silently compare
+        # nothing as rounding): an error naming both options, nothing written.
+        bad_floor = floor_report.replace(" floor_where=note:error*below*reference*floor*", "")
+        report.write_text(bad_floor.format(tag=tag, coarse="0.00034", fine="1.21e-12", note=floor_note))
+        r = run("--results", scratch / "results", "--check", report)
+        check(r.returncode != 0 and "floor_where=COLUMN:PATTERN must be given together" in r.stderr,
+              f"floor_rounding without floor_where: exit {r.returncode}: {r.stderr}")
+
         # --only: the named experiment's blocks and values are compared, those
         # of another experiment (stale text, no CSV: it was not re-run) are
         # listed as not checked and never counted as agreeing.
