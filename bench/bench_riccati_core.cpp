@@ -86,8 +86,15 @@ void cold_repeated(benchmark::State& state, Solver& solver, const Problem& probl
   record(state, solver, last, iterations);
 }
 
-void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau) {
-  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
+rc::RiccatiSolverOptions with_decoupling(rc::Decoupling decoupling) {
+  rc::RiccatiSolverOptions options;
+  options.decoupling = decoupling;
+  return options;
+}
+
+void solver_cold_fixed(benchmark::State& state, std::string name, rc::SubsystemProblem problem, double tau,
+                       rc::Decoupling decoupling) {
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, with_decoupling(decoupling));
   cold_repeated(state, *solver, problem, tau);
 }
 
@@ -118,8 +125,9 @@ void solver_warm_trajectory(benchmark::State& state, std::string name, double ta
   warm_along(state, *solver, samples, tau);
 }
 
-void solver_same_problem(benchmark::State& state, std::string name, rc::SubsystemProblem problem) {
-  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name);
+void solver_same_problem(benchmark::State& state, std::string name, rc::SubsystemProblem problem,
+                         rc::Decoupling decoupling) {
+  auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, with_decoupling(decoupling));
   (void)solver->solve(problem, 1.0);
   rc::SubsystemRiccatiSolver::Result last;
   double tau = 1.0;
@@ -387,9 +395,9 @@ const bool registered = [] {
   for (const std::string& name : rc::riccati_solver_registry().names()) {
     for (double tau : kHorizons) {
       benchmark::RegisterBenchmark((name + "/translation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
-                                   qt::translation_problem(), tau);
+                                   qt::translation_problem(), tau, rc::Decoupling::On);
       benchmark::RegisterBenchmark((name + "/orientation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
-                                   qt::orientation_hover(), tau);
+                                   qt::orientation_hover(), tau, rc::Decoupling::On);
       benchmark::RegisterBenchmark((name + "/orientation/warm/tau:" + tau_label(tau)).c_str(), solver_warm_trajectory,
                                    name, tau, rc::Verification::Auto);
     }
@@ -398,9 +406,19 @@ const bool registered = [] {
     benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/verification:off").c_str(), solver_warm_trajectory,
                                  name, 1.0, rc::Verification::Off);
     benchmark::RegisterBenchmark((name + "/translation/same-problem").c_str(), solver_same_problem, name,
-                                 qt::translation_problem());
+                                 qt::translation_problem(), rc::Decoupling::On);
     benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,
-                                 qt::orientation_hover());
+                                 qt::orientation_hover(), rc::Decoupling::On);
+    // The closed forms solve these uncoupled problems group by group
+    // (decoupled_closed_form.hpp); the same rows solved coupled:
+    if (name.rfind("lyapunov-", 0) == 0) {
+      benchmark::RegisterBenchmark((name + "/translation/cold/tau:1/decoupling:off").c_str(), solver_cold_fixed, name,
+                                   qt::translation_problem(), 1.0, rc::Decoupling::Off);
+      benchmark::RegisterBenchmark((name + "/orientation/cold/tau:1/decoupling:off").c_str(), solver_cold_fixed, name,
+                                   qt::orientation_hover(), 1.0, rc::Decoupling::Off);
+      benchmark::RegisterBenchmark((name + "/translation/same-problem/decoupling:off").c_str(), solver_same_problem,
+                                   name, qt::translation_problem(), rc::Decoupling::Off);
+    }
     // backward-*: dense DRE integration costs O(n^3) per RHS (CVODE's
     // finite-difference Jacobian O(n^2) RHS more) and grows linearly with
     // tau: the size sweep runs at the shortest horizon only (n = 48 at
@@ -441,8 +459,8 @@ const bool registered = [] {
         &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0, rc::Verification::Auto);
     benchmark::RegisterBenchmark(
         (prefix + "lyapunov-negative/translation/cold/tau:1").c_str(),
-        with_kernel_set<decltype(&solver_cold_fixed), std::string, rc::SubsystemProblem, double>, set,
-        &solver_cold_fixed, std::string("lyapunov-negative"), qt::translation_problem(), 1.0);
+        with_kernel_set<decltype(&solver_cold_fixed), std::string, rc::SubsystemProblem, double, rc::Decoupling>, set,
+        &solver_cold_fixed, std::string("lyapunov-negative"), qt::translation_problem(), 1.0, rc::Decoupling::On);
     benchmark::RegisterBenchmark((prefix + "invert-12x12").c_str(), with_kernel_set<decltype(&invert_12x12)>, set,
                                  &invert_12x12);
     benchmark::RegisterBenchmark((prefix + "multiply-6x6").c_str(), with_kernel_set<decltype(&multiply_6x6), bool>, set,

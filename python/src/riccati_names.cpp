@@ -61,6 +61,11 @@ const std::map<std::string, Setter>& setters() {
          if (!py::isinstance<py::bool_>(v)) throw std::invalid_argument("options['" + key + "'] must be True or False");
          o.warm_start = v.cast<bool>() ? riccati::WarmStart::On : riccati::WarmStart::Off;
        }},
+      {"decoupling",
+       [](O& o, const py::handle& v, const std::string& key) {
+         if (!py::isinstance<py::bool_>(v)) throw std::invalid_argument("options['" + key + "'] must be True or False");
+         o.decoupling = v.cast<bool>() ? riccati::Decoupling::On : riccati::Decoupling::Off;
+       }},
       {"imaginary_axis_tolerance",
        [](O& o, const py::handle& v, const std::string& k) { o.imaginary_axis_tolerance = number(v, k); }},
       {"max_error_estimate",

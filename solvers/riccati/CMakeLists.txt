@@ -12,6 +12,7 @@ target_sources(qsddre_solvers PRIVATE
   finite_horizon/backward_integration_solver.cpp
   finite_horizon/care_root_tracker.cpp
   finite_horizon/closed_form_riccati_solver.cpp
+  finite_horizon/decoupled_closed_form.cpp
   finite_horizon/finite_horizon_riccati_solver.cpp
   finite_horizon/kernel_status.cpp
   finite_horizon/reference_solution.cpp

@@ -27,6 +27,11 @@ double number(std::string_view key, std::string_view value, double min, bool pos
   return x;
 }
 
+bool on_off(std::string_view key, std::string_view value) {
+  if (value != "on" && value != "off") throw bad_value(key, value, "valid choices: on, off");
+  return value == "on";
+}
+
 long count(std::string_view key, std::string_view value) {
   const double x = number(key, value, 1.0, true);
   if (x != std::floor(x) || x > static_cast<double>(std::numeric_limits<long>::max()))
@@ -47,12 +52,7 @@ void set_solver_option(RiccatiSolverOptions& o, std::string_view key, std::strin
     else
       throw bad_value(key, value, "valid choices: sign-function, schur, newton");
   } else if (key == "warm_start") {
-    if (value == "on")
-      o.warm_start = WarmStart::On;
-    else if (value == "off")
-      o.warm_start = WarmStart::Off;
-    else
-      throw bad_value(key, value, "valid choices: on, off");
+    o.warm_start = on_off(key, value) ? WarmStart::On : WarmStart::Off;
   } else if (key == "verification") {
     if (value == "auto")
       o.verification = Verification::Auto;
@@ -62,6 +62,8 @@ void set_solver_option(RiccatiSolverOptions& o, std::string_view key, std::strin
       o.verification = Verification::Off;
     else
       throw bad_value(key, value, "valid choices: auto, always, off");
+  } else if (key == "decoupling") {
+    o.decoupling = on_off(key, value) ? Decoupling::On : Decoupling::Off;
   } else if (key == "imaginary_axis_tolerance") {
     o.imaginary_axis_tolerance = number(key, value, 0.0, true);
   } else if (key == "max_error_estimate") {

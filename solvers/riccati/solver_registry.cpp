@@ -46,8 +46,10 @@ void add_builtins(RiccatiSolverRegistry& registry) {
     keys.insert(keys.end(), more.begin(), more.end());
     return keys;
   };
-  registry.declare_options("lyapunov-negative", with(care, checked));
-  registry.declare_options("lyapunov-positive", with(care, checked));
+  // decoupling (on | off): the closed forms' group-by-group solve of problems
+  // with uncoupled states (decoupled_closed_form.hpp)
+  registry.declare_options("lyapunov-negative", with(with(care, checked), {"decoupling"}));
+  registry.declare_options("lyapunov-positive", with(with(care, checked), {"decoupling"}));
   registry.declare_options("steady-state", care);
   registry.declare_options("backward-rk4", with({"max_step_s", "max_integration_steps"}, checked));
   registry.declare_options("backward-cvode",

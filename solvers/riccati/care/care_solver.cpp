@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <sstream>
 #include <stdexcept>
 
 #include "solvers/common/format.hpp"
@@ -73,8 +72,6 @@ void CareSolver::resize(Eigen::Index n) {
   bwork_.resize(std::max<Eigen::Index>(1, n2));
   ipiv_.resize(std::max<Eigen::Index>(1, n));
   iwork_.resize(std::max<Eigen::Index>(1, n));
-  for (Eigen::VectorXi* v : {&group_parent_, &group_states_, &group_of_root_}) v->resize(n);
-  group_start_.resize(n + 1);
   lyapunov_.resize(n);
 }
 
@@ -146,49 +143,17 @@ CareReport CareSolver::finish_with_refinement(const Eigen::Ref<const Matrix>& A,
   return report;
 }
 
-int CareSolver::find_decoupled_groups(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
-                                      const Eigen::Ref<const Matrix>& Q) {
-  // Union–find over the states: i - j coupled where any of A, S, Q has a
-  // nonzero (i, j) entry (the loop sees (j, i) as well).
-  auto& parent = group_parent_;
-  for (Eigen::Index i = 0; i < n_; ++i) parent(i) = static_cast<int>(i);
-  auto root_of = [&parent](int i) {
-    while (parent(i) != i) i = parent(i) = parent(parent(i));  // path halving
-    return i;
-  };
-  int groups = static_cast<int>(n_);
-  for (Eigen::Index j = 0; j < n_; ++j)
-    for (Eigen::Index i = 0; i < n_; ++i) {
-      if (i == j || (A(i, j) == 0.0 && S(i, j) == 0.0 && Q(i, j) == 0.0)) continue;
-      const int ri = root_of(static_cast<int>(i)), rj = root_of(static_cast<int>(j));
-      if (ri == rj) continue;
-      parent(std::max(ri, rj)) = std::min(ri, rj);  // the root is the group's smallest state
-      if (--groups == 1) return 1;
-    }
-  // Counting sort of the states by group, groups in order of their smallest
-  // state, states ascending within a group.
-  group_of_root_.setConstant(-1);
-  group_start_.setZero();
-  int next_group = 0;
-  for (Eigen::Index i = 0; i < n_; ++i) {
-    const int r = parent(i) = root_of(static_cast<int>(i));  // parent(i) <= i: ascending i compresses fully
-    if (group_of_root_(r) < 0) group_of_root_(r) = next_group++;
-    ++group_start_(group_of_root_(r) + 1);
-  }
-  for (Eigen::Index i = 0; i < n_; ++i) parent(i) = group_of_root_(parent(i));  // now: the group of state i
-  for (int g = 0; g < groups; ++g) group_start_(g + 1) += group_start_(g);
-  auto& cursor = group_of_root_;  // no longer needed as a map: each group's next free slot
-  cursor.head(groups) = group_start_.head(groups);
-  for (Eigen::Index i = 0; i < n_; ++i) group_states_(cursor(parent(i))++) = static_cast<int>(i);
-  return groups;
-}
-
 CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
                                    const Eigen::Ref<const Matrix>& Q, const CareOptions& options,
                                    Eigen::Ref<Matrix> X) {
   resize(A.rows());
   check_shapes(n_, A, S, Q, X.rows(), X.cols());
-  const int groups = options.decoupling == Decoupling::On && n_ > 1 ? find_decoupled_groups(A, S, Q) : 1;
+  // i - j coupled where any of A, S, Q has a nonzero (i, j) entry (find() sees (j, i) as well)
+  const int groups =
+      options.decoupling == Decoupling::On && n_ > 1
+          ? groups_.find(
+                n_, [&](Eigen::Index i, Eigen::Index j) { return A(i, j) != 0.0 || S(i, j) != 0.0 || Q(i, j) != 0.0; })
+          : 1;
   if (groups == 1) {
     CareReport report = schur_core(A, S, Q, options, X);
     return report.ok() ? finish_with_refinement(A, S, Q, options, X, std::move(report)) : report;
@@ -198,29 +163,16 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
   report.rcond_u11 = std::numeric_limits<double>::infinity();
   report.closed_loop_spectral_abscissa = -std::numeric_limits<double>::infinity();
   assembled_X_.setZero();
-  auto states_of = [this](int g) {
-    return group_states_.segment(group_start_(g), group_start_(g + 1) - group_start_(g));
-  };
   // A group whose A, S, Q equal an earlier group's entry for entry (the
   // quadrotor's translation axes; the x and y axes of a symmetric airframe)
   // has that group's root: copied, not recomputed.
-  auto same_data = [&](int g, int h) {
-    const auto sg = states_of(g), sh = states_of(h);
-    if (sg.size() != sh.size()) return false;
-    for (Eigen::Index j = 0; j < sg.size(); ++j)
-      for (Eigen::Index i = 0; i < sg.size(); ++i)
-        if (A(sg(i), sg(j)) != A(sh(i), sh(j)) || S(sg(i), sg(j)) != S(sh(i), sh(j)) ||
-            Q(sg(i), sg(j)) != Q(sh(i), sh(j)))
-          return false;
-    return true;
-  };
   for (int g = 0; g < groups; ++g) {
-    const auto states = states_of(g);
+    const auto states = groups_.states(g);
     const Eigen::Index k = states.size();
     int twin = 0;
-    while (twin < g && !same_data(g, twin)) ++twin;
+    while (twin < g && !groups_.same_blocks(g, twin, A, S, Q)) ++twin;
     if (twin < g) {
-      const auto twin_states = states_of(twin);
+      const auto twin_states = groups_.states(twin);
       for (Eigen::Index j = 0; j < k; ++j)  // disjoint entries: no aliasing, no temporary
         for (Eigen::Index i = 0; i < k; ++i)
           assembled_X_(states(i), states(j)) = assembled_X_(twin_states(i), twin_states(j));
@@ -234,10 +186,7 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
     group_Q = Q(states, states);
     CareReport part = schur_core(group_A, group_S, group_Q, options, group_X);
     if (!part.ok()) {
-      std::ostringstream names;
-      for (Eigen::Index i = 0; i < k; ++i) names << (i == 0 ? "" : ", ") << states(i);
-      part.message = "decoupled group " + std::to_string(g + 1) + " of " + std::to_string(groups) + " (states " +
-                     names.str() + "): " + part.message;
+      part.message = groups_.describe(g) + ": " + part.message;
       part.decoupled_groups = groups;
       return part;
     }

@@ -38,6 +38,7 @@
 #include <string>
 #include <string_view>
 
+#include "solvers/riccati/dense/state_groups.hpp"
 #include "solvers/riccati/lyapunov/lyapunov_solver.hpp"
 
 namespace qsddre::riccati {
@@ -150,10 +151,6 @@ class CareSolver {
                            const Eigen::Ref<const Matrix>& Q, const Eigen::Ref<const Matrix>& X);
 
  private:
-  /// Groups of mutually coupled states (see the top of this file): fills
-  /// group_states_ (states ordered by group) and group_start_; returns the count.
-  int find_decoupled_groups(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
-                            const Eigen::Ref<const Matrix>& Q);
   /// The ordered Schur method on one k x k CARE (k <= n_, in the workspace's
   /// leading entries); X written only on success; no residual check.
   CareReport schur_core(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Matrix>& S,
@@ -178,7 +175,7 @@ class CareSolver {
   Matrix group_A_, group_S_, group_Q_, group_X_, assembled_X_;  // one group's CARE; the assembled root
   Eigen::VectorXd wr_, wi_, work_, balance_scale_, gecon_work_;
   Eigen::VectorXi bwork_, ipiv_, iwork_;
-  Eigen::VectorXi group_parent_, group_states_, group_start_, group_of_root_;
+  StateGroups<Eigen::Dynamic> groups_;  // groups of mutually coupled states (see the top of this file)
   LyapunovSolver lyapunov_;
 };
 

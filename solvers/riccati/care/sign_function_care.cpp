@@ -306,5 +306,8 @@ SignCareReport SignFunctionCare<N>::solve(const MatN& A, const MatN& S, const Ma
 
 template class SignFunctionCare<Eigen::Dynamic>;
 template class SignFunctionCare<6>;
+template class SignFunctionCare<1>;  // DecoupledClosedForm's group sizes
+template class SignFunctionCare<2>;
+template class SignFunctionCare<3>;
 
 }  // namespace qsddre::riccati

@@ -117,5 +117,8 @@ class SignFunctionCare {
 
 extern template class SignFunctionCare<Eigen::Dynamic>;
 extern template class SignFunctionCare<6>;
+extern template class SignFunctionCare<1>;
+extern template class SignFunctionCare<2>;
+extern template class SignFunctionCare<3>;
 
 }  // namespace qsddre::riccati

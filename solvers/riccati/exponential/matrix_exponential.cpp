@@ -175,5 +175,12 @@ template ExponentialReport matrix_exponential<6>(const Eigen::Matrix<double, 6, 
                                                  Eigen::Matrix<double, 6, 6>&, double);
 template ExponentialReport matrix_exponential<12>(const Eigen::Matrix<double, 12, 12>&, double,
                                                   Eigen::Matrix<double, 12, 12>&, double);
+// DecoupledClosedForm's group sizes
+template ExponentialReport matrix_exponential<1>(const Eigen::Matrix<double, 1, 1>&, double,
+                                                 Eigen::Matrix<double, 1, 1>&, double);
+template ExponentialReport matrix_exponential<2>(const Eigen::Matrix<double, 2, 2>&, double,
+                                                 Eigen::Matrix<double, 2, 2>&, double);
+template ExponentialReport matrix_exponential<3>(const Eigen::Matrix<double, 3, 3>&, double,
+                                                 Eigen::Matrix<double, 3, 3>&, double);
 
 }  // namespace qsddre::riccati

@@ -42,5 +42,11 @@ extern template ExponentialReport matrix_exponential<6>(const Eigen::Matrix<doub
                                                         Eigen::Matrix<double, 6, 6>&, double);
 extern template ExponentialReport matrix_exponential<12>(const Eigen::Matrix<double, 12, 12>&, double,
                                                          Eigen::Matrix<double, 12, 12>&, double);
+extern template ExponentialReport matrix_exponential<1>(const Eigen::Matrix<double, 1, 1>&, double,
+                                                        Eigen::Matrix<double, 1, 1>&, double);
+extern template ExponentialReport matrix_exponential<2>(const Eigen::Matrix<double, 2, 2>&, double,
+                                                        Eigen::Matrix<double, 2, 2>&, double);
+extern template ExponentialReport matrix_exponential<3>(const Eigen::Matrix<double, 3, 3>&, double,
+                                                        Eigen::Matrix<double, 3, 3>&, double);
 
 }  // namespace qsddre::riccati

@@ -77,5 +77,8 @@ CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
 
 template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;
 template class CareRootTracker<6, 3>;
+template class CareRootTracker<1, 3>;  // DecoupledClosedForm's group sizes
+template class CareRootTracker<2, 3>;
+template class CareRootTracker<3, 3>;
 
 }  // namespace qsddre::riccati

@@ -67,5 +67,8 @@ class CareRootTracker {
 
 extern template class CareRootTracker<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class CareRootTracker<6, 3>;
+extern template class CareRootTracker<1, 3>;
+extern template class CareRootTracker<2, 3>;
+extern template class CareRootTracker<3, 3>;
 
 }  // namespace qsddre::riccati

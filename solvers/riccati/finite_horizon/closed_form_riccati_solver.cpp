@@ -9,6 +9,7 @@
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/dense/small_product.hpp"
 #include "solvers/riccati/exponential/matrix_exponential.hpp"
+#include "solvers/riccati/finite_horizon/decoupled_closed_form.hpp"
 #include "solvers/riccati/finite_horizon/kernel_status.hpp"
 
 namespace qsddre::riccati {
@@ -42,7 +43,13 @@ bool ClosedFormHardness::hard() const {
 
 template <int N, int M>
 ClosedFormRiccatiSolver<N, M>::ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options)
-    : root_(root), options_(options), tracker_(root, options) {}
+    : root_(root), options_(options), tracker_(root, options) {
+  if constexpr (N == 6 && M == 3)
+    if (options.decoupling == Decoupling::On) decoupled_ = std::make_unique<DecoupledClosedForm>(root, options);
+}
+
+template <int N, int M>
+ClosedFormRiccatiSolver<N, M>::~ClosedFormRiccatiSolver() = default;
 
 template <int N, int M>
 std::string_view ClosedFormRiccatiSolver<N, M>::name() const {
@@ -54,6 +61,7 @@ void ClosedFormRiccatiSolver<N, M>::reset() {
   tracker_.reset();
   coupling_.forget();
   cache_valid_ = false;
+  if (decoupled_) decoupled_->reset();
 }
 
 // E of Eq. (22), Acl E + E Acl^T = S: from both roots when the CARE method
@@ -119,10 +127,14 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     multiply(work_, exponent_.transpose(), exponent_);
     multiply(work2_, exponent_, exponent_.transpose());
     const double acl_norm2 = exponent_.squaredNorm();
-    hardness_.departure = acl_norm2 > 0.0 ? (work_ - work2_).norm() / acl_norm2 : 0.0;
+    hardness_.parts.closed_loop = acl_norm2;
+    hardness_.parts.commutator = (work_ - work2_).squaredNorm();
+    hardness_.departure = acl_norm2 > 0.0 ? std::sqrt(hardness_.parts.commutator) / acl_norm2 : 0.0;
     const auto root_diagonal = K_ss_.diagonal().cwiseAbs();
-    hardness_.root_spread =
-        root_diagonal.maxCoeff() / std::max(root_diagonal.minCoeff(), std::numeric_limits<double>::min());
+    hardness_.parts.root_diagonal_max = root_diagonal.maxCoeff();
+    hardness_.parts.root_diagonal_min = root_diagonal.minCoeff();
+    hardness_.root_spread = hardness_.parts.root_diagonal_max /
+                            std::max(hardness_.parts.root_diagonal_min, std::numeric_limits<double>::min());
   }
   if (!solve_equation_22(result)) return false;
   work_ = 0.5 * (E_ + E_.transpose());
@@ -136,9 +148,12 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
     acl_norm_ = exponent_.norm();
     X0_ = p.F - K_ss_;
   }
-  if (options_.verification == Verification::Auto)
+  if (options_.verification == Verification::Auto) {
     hardness_.lyapunov_ratio =
         exponent_.norm() * e_norm_ / std::max(coupling_.S().norm(), std::numeric_limits<double>::min());
+    hardness_.parts.gap_inverse = e_norm_ * e_norm_;
+    hardness_.parts.input_weight = coupling_.S().squaredNorm();
+  }
   // Pf = (F - K_ss)^-1
   work_ = p.F - K_ss_;
   const double zero_tolerance = std::max(10.0 * care.relative_residual, 1e3 * kUnitRoundoff) * K_ss_.norm();
@@ -146,6 +161,10 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   if (!terminal_is_root_) {
     const double rcond = invert_with_reciprocal_condition(work_, D_, lu_);  // D_ = Pf
     hardness_.terminal_rcond = rcond;
+    if (options_.verification == Verification::Auto) {
+      hardness_.parts.terminal = work_.squaredNorm();
+      hardness_.parts.terminal_inverse = D_.squaredNorm();
+    }
     if (!(rcond >= 1e3 * kUnitRoundoff)) {
       result.diagnostics = care_diagnostics_;
       result.status = RiccatiStatus::SingularTerminalDifference;
@@ -395,6 +414,17 @@ void ClosedFormRiccatiSolver<N, M>::cross_check_growing_form(double tau, double 
 template <int N, int M>
 void ClosedFormRiccatiSolver<N, M>::do_solve(const Problem& p, double horizon_s, Result& result) {
   const bool reuse = cache_valid_ && tracker_.same_as_last(p) && p.F == last_F_;
+  if constexpr (N == 6 && M == 3) {
+    if (!reuse && decoupled_ && decoupled_->solve(p, coupling_.compute(p.B, p.R), horizon_s, result)) {
+      // solved group by group: what verification_wanted() reads comes from the groups
+      decoupled_groups_ = decoupled_->groups();
+      hardness_ = decoupled_->hardness();
+      terminal_is_root_ = decoupled_->terminal_is_root();
+      cache_valid_ = false;  // the coupled cache is not this problem's
+      return;
+    }
+  }
+  decoupled_groups_ = 1;
   if (!reuse && !prepare(p, result)) return;
   if (!reuse) {
     result.diagnostics.iterations = care_diagnostics_.iterations;
@@ -412,5 +442,8 @@ typename ClosedFormRiccatiSolver<N, M>::Base::VerificationRequest ClosedFormRicc
 
 template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 template class ClosedFormRiccatiSolver<6, 3>;
+template class ClosedFormRiccatiSolver<1, 3>;
+template class ClosedFormRiccatiSolver<2, 3>;
+template class ClosedFormRiccatiSolver<3, 3>;
 
 }  // namespace qsddre::riccati

@@ -62,6 +62,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <memory>
 
 #include "solvers/riccati/finite_horizon/care_root_tracker.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
@@ -89,8 +90,21 @@ struct ClosedFormHardness {
   /// ||K_ss^-||_F / ||K_ss^+||_F when the negative-root solver compared them
   /// (0 otherwise); above kCancellationRatio it uses the stabilising form
   double root_cancellation = 0.0;
+  /// What the ratios above are formed from (Verification::Auto): the squared
+  /// Frobenius norms of Acl, Acl^T Acl - Acl Acl^T, E, S, F - K_ss and its
+  /// inverse, and the extremes of |diagonal of K_ss|. A problem solved in
+  /// uncoupled groups (decoupled_closed_form.hpp) adds its groups' parts and
+  /// so gets the indicators of its assembled block-diagonal matrices: the
+  /// ones the coupled solve would have, and the same perturbation checks.
+  struct Parts {
+    double closed_loop = 0.0, commutator = 0.0, gap_inverse = 0.0, input_weight = 0.0;
+    double terminal = 0.0, terminal_inverse = 0.0;  ///< 0 when F = K_ss
+    double root_diagonal_max = 0.0, root_diagonal_min = std::numeric_limits<double>::infinity();
+  } parts;
   [[nodiscard]] bool hard() const;
 };
+
+class DecoupledClosedForm;
 
 template <int N, int M>
 class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
@@ -101,10 +115,14 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   using MatN = Eigen::Matrix<double, N, N>;
 
   ClosedFormRiccatiSolver(RootSign root, const RiccatiSolverOptions& options);
+  ~ClosedFormRiccatiSolver() override;
   [[nodiscard]] std::string_view name() const override;
   void reset() override;
   /// The indicators of the last prepared problem.
   [[nodiscard]] const ClosedFormHardness& hardness() const { return hardness_; }
+  /// Uncoupled groups the last problem was solved in (decoupled_closed_form.hpp;
+  /// 6 x 3 with options.decoupling On), 1 when it was solved coupled.
+  [[nodiscard]] int decoupled_groups() const { return decoupled_groups_; }
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;
@@ -125,8 +143,13 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// against the stabilising form (see the .cpp); InaccurateResult if they differ.
   void cross_check_growing_form(double horizon_s, double exponential_norm, Result& result);
 
+  friend class DecoupledClosedForm;  // runs do_solve on each group's solver
+
   RootSign root_;
   RiccatiSolverOptions options_;
+  /// 6 x 3 only (null otherwise, and with options.decoupling Off)
+  std::unique_ptr<DecoupledClosedForm> decoupled_;
+  int decoupled_groups_ = 1;
   CareRootTracker<N, M> tracker_;
   LyapunovSolver lyapunov_;
   InputCoupling<N, M> coupling_;
@@ -152,5 +175,9 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
 
 extern template class ClosedFormRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class ClosedFormRiccatiSolver<6, 3>;
+// The group sizes DecoupledClosedForm serves.
+extern template class ClosedFormRiccatiSolver<1, 3>;
+extern template class ClosedFormRiccatiSolver<2, 3>;
+extern template class ClosedFormRiccatiSolver<3, 3>;
 
 }  // namespace qsddre::riccati

@@ -258,5 +258,8 @@ void FiniteHorizonRiccatiSolver<N, M>::verify(const Problem& problem, double hor
 
 template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 template class FiniteHorizonRiccatiSolver<6, 3>;
+template class FiniteHorizonRiccatiSolver<1, 3>;  // DecoupledClosedForm's group sizes
+template class FiniteHorizonRiccatiSolver<2, 3>;
+template class FiniteHorizonRiccatiSolver<3, 3>;
 
 }  // namespace qsddre::riccati

@@ -152,6 +152,9 @@ using SubsystemProblem = RiccatiProblem<6, 3>;
 
 extern template class FiniteHorizonRiccatiSolver<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class FiniteHorizonRiccatiSolver<6, 3>;
+extern template class FiniteHorizonRiccatiSolver<1, 3>;
+extern template class FiniteHorizonRiccatiSolver<2, 3>;
+extern template class FiniteHorizonRiccatiSolver<3, 3>;
 extern template bool validate_problem(const DynamicProblem&, double, RiccatiResult<Eigen::Dynamic>&);
 extern template bool validate_problem(const SubsystemProblem&, double, RiccatiResult<6>&);
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <limits>
 
 #include "solvers/riccati/dense/small_product.hpp"
 
@@ -27,10 +28,22 @@ class InputCoupling {
     last_B_ = B;
     last_R_ = R;
     valid_ = true;
+    have_factor_ = true;
     r_factor_.compute(R);
     b_rinv_ = r_factor_.solve(B.transpose()).transpose();  // B R^-1 (R symmetric)
     multiply(S_, b_rinv_, B.transpose());
     return S_;
+  }
+  /// Takes S for (B, R) as given (a principal block of a larger problem's S,
+  /// whose rows of B these are: decoupled_closed_form.hpp), as if computed;
+  /// the Cholesky factor of R is then not formed (r_condition_lower_bound is NaN).
+  template <class SBlock>
+  void adopt(const SBlock& S, const Eigen::Matrix<double, N, M>& B, const Eigen::Matrix<double, M, M>& R) {
+    S_ = S;
+    last_B_ = B;
+    last_R_ = R;
+    valid_ = true;
+    have_factor_ = false;
   }
   [[nodiscard]] const MatN& S() const { return S_; }
   /// The next compute() forms S afresh (a solver's reset(): no reuse across it).
@@ -38,6 +51,7 @@ class InputCoupling {
   /// (max_i l_ii / min_i l_ii)^2 of the Cholesky factor L of the last R: a
   /// lower bound on cond_2(R), whose rounding S carries (relative ~u cond(R)).
   [[nodiscard]] double r_condition_lower_bound() const {
+    if (!have_factor_) return std::numeric_limits<double>::quiet_NaN();
     const auto diagonal = r_factor_.matrixLLT().diagonal().cwiseAbs();
     const double ratio = diagonal.maxCoeff() / diagonal.minCoeff();
     return ratio * ratio;
@@ -50,6 +64,7 @@ class InputCoupling {
   Eigen::Matrix<double, N, M> last_B_;
   Eigen::Matrix<double, M, M> last_R_;
   bool valid_ = false;
+  bool have_factor_ = false;
 };
 
 }  // namespace qsddre::riccati

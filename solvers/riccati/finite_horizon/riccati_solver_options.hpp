@@ -55,6 +55,10 @@ struct RiccatiSolverOptions {
   /// diagnostics.error_estimate) above this is InaccurateResult, not success.
   double max_error_estimate = 1e-8;
   Verification verification = Verification::Auto;
+  /// Closed-form solvers (6 x 3): solve a problem whose states fall into
+  /// uncoupled groups of at most 3 states group by group
+  /// (decoupled_closed_form.hpp); Off solves every problem coupled.
+  Decoupling decoupling = Decoupling::On;
   BackwardIntegrationOptions backward;    ///< backward-* solvers
   StateTransitionSteppedOptions stepped;  ///< state-transition-stepped
   /// Options a solver declared beyond the fields above (an outside solver's

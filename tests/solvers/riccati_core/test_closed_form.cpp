@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <string>
 
 #include "solvers/riccati/care/care_solver.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
@@ -48,7 +49,13 @@ TEST(ClosedForm, NewtonWarmStartAlongTrajectoryEqualsCold) {
     }
     const auto& c = warm->counters();
     EXPECT_EQ(c.calls, 500);
-    EXPECT_GT(c.warm_starts, 400) << name << ": nearly every call after the first is warm";
+    // steady-state: nearly every call after the first is warm. The closed
+    // forms solve the translation problem (uncoupled axes) group by group,
+    // where it is the same problem at every other call and is reused, not
+    // warm-started (decoupled_closed_form.hpp): every orientation call after
+    // the first is warm, 249 of 250.
+    const bool group_by_group = std::string(name) != "steady-state";
+    EXPECT_GT(c.warm_starts, group_by_group ? 240 : 400) << name;
     EXPECT_LE(c.fallbacks, c.warm_starts);
     EXPECT_EQ(cold->counters().warm_starts, 0);
     EXPECT_EQ(c.failures, 0);

@@ -3,6 +3,8 @@
 // checked against what each solver declares.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "solvers/riccati/solver_options.hpp"
 #include "solvers/riccati/solver_registry.hpp"
 #include "tests/support/quadrotor_problems.hpp"
@@ -90,6 +92,18 @@ TEST(SolverOptions, DeclaredKeysAreSetAndOthersRefusedNamingTheValidOnes) {
   rc::apply_solver_options(o, {{"care_method", "schur"}, {"warm_start", "off"}}, {"lyapunov-negative"});
   EXPECT_EQ(o.care_method, rc::CareMethod::Schur);
   EXPECT_EQ(o.warm_start, rc::WarmStart::Off);
+  for (const char* solver : {"lyapunov-negative", "lyapunov-positive"}) {
+    rc::apply_solver_options(o, {{"decoupling", "off"}}, {solver});
+    EXPECT_EQ(o.decoupling, rc::Decoupling::Off) << solver;
+    rc::apply_solver_options(o, {{"decoupling", "on"}}, {solver});
+    EXPECT_EQ(o.decoupling, rc::Decoupling::On) << solver;
+  }
+  try {
+    rc::apply_solver_options(o, {{"decoupling", "yes"}}, {"lyapunov-negative"});
+    FAIL() << "decoupling=yes is no valid choice";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("valid choices: on, off"), std::string::npos) << e.what();
+  }
   for (const char* solver : {"lyapunov-negative", "lyapunov-positive", "backward-rk4", "backward-cvode",
                              "state-transition", "state-transition-stepped"}) {
     rc::apply_solver_options(o, {{"verification", "always"}}, {solver});
@@ -105,7 +119,8 @@ TEST(SolverOptions, DeclaredKeysAreSetAndOthersRefusedNamingTheValidOnes) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
                  "solver option max_step_s=1e-3: riccati solver \"lyapunov-negative\" has no option \"max_step_s\"; "
-                 "its options: care_method, imaginary_axis_tolerance, max_error_estimate, verification, warm_start");
+                 "its options: care_method, decoupling, imaginary_axis_tolerance, max_error_estimate, verification, "
+                 "warm_start");
   }
   for (const auto& [key, value] : std::vector<rc::SolverOptionSetting>{{"max_step_s", "-1"},
                                                                        {"max_step_s", "nan"},

@@ -55,6 +55,25 @@ TEST(FixedSizeAllocations, RiccatiSolversDoNotAllocatePerCall) {
   }
 }
 
+// The closed forms, coupled (orientation along the trajectory: a new problem
+// at every call, the warm path) and group by group (translation, and the
+// orientation at rest: decoupled_closed_form.hpp), cold and warm.
+TEST(FixedSizeAllocations, ClosedFormsDoNotAllocatePerCall) {
+  for (const char* name : {"lyapunov-negative", "lyapunov-positive"}) {
+    auto solver = qsddre::riccati::riccati_solver_registry().create<qsddre::riccati::SubsystemRiccatiSolver>(name);
+    for (const auto& problem : {qsddre::testing::translation_problem(), qsddre::testing::orientation_hover(),
+                                qsddre::testing::orientation_along_trajectory(0.37)}) {
+      EXPECT_EQ(allocations_of_one_solve(*solver, problem, 0.5), 0) << name;
+      (void)solver->solve(qsddre::testing::orientation_along_trajectory(0.2), 0.5);  // another problem first
+      const long before = g_allocations.load();
+      solver->reset();
+      const auto cold = solver->solve(problem, 0.7);
+      EXPECT_TRUE(cold.ok()) << cold.message;
+      EXPECT_EQ(g_allocations.load() - before, 0) << name << " (cold)";
+    }
+  }
+}
+
 // CareSolver (dynamic size) promises the same after its first call at a given
 // n: on a coupled problem (orientation along the trajectory) and on one split
 // into decoupled groups with copies of identical groups (translation).
