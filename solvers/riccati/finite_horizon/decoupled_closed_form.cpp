@@ -98,9 +98,23 @@ void DecoupledClosedForm::combine_hardness(int count) {
 // slot of its pool's solver; false if the problem is coupled or has a group
 // larger than kMaxGroupSize.
 bool DecoupledClosedForm::plan(const Problem& p, const Eigen::Matrix<double, 6, 6>& S) {
-  const int count = groups_.find(6, [&](Eigen::Index i, Eigen::Index j) {
-    return p.A(i, j) != 0.0 || S(i, j) != 0.0 || p.Q(i, j) != 0.0 || p.F(i, j) != 0.0;
-  });
+  const auto coupled = [&](Eigen::Index i, Eigen::Index j) {
+    return p.A(i, j) != 0.0 || p.A(j, i) != 0.0 || S(i, j) != 0.0 || p.Q(i, j) != 0.0 || p.F(i, j) != 0.0;
+  };
+  // (S, Q, F are symmetric; A is read both ways.) Quick refusal of a
+  // connected coupling graph (the orientation subsystem's, at every step of a
+  // flight): one pass over the states in order, expanding those reached so
+  // far, stops once every state is reached (the orientation subsystem: after
+  // rows 0 and 3). A state reached only after its turn is not expanded, so
+  // the pass can miss a connection, never invent one: the union-find decides then.
+  unsigned reached = 1u;
+  for (int k = 0; k < 6 && reached != 0x3fu; ++k) {
+    if (!(reached & (1u << k))) continue;
+    for (int j = 0; j < 6; ++j)
+      if (!(reached & (1u << j)) && coupled(k, j)) reached |= 1u << j;
+  }
+  if (reached == 0x3fu) return false;
+  const int count = groups_.find(6, coupled);
   if (count == 1) return false;
   for (int g = 0; g < count; ++g)
     if (groups_.size(g) > kMaxGroupSize) return false;
