@@ -115,8 +115,9 @@ void warm_along(benchmark::State& state, Solver& solver, const std::vector<Probl
   record(state, solver, last, iterations);
 }
 
-void solver_warm_trajectory(benchmark::State& state, std::string name, double tau, rc::Verification verification) {
-  rc::RiccatiSolverOptions options;
+void solver_warm_trajectory(benchmark::State& state, std::string name, double tau, rc::Verification verification,
+                            rc::Decoupling decoupling) {
+  rc::RiccatiSolverOptions options = with_decoupling(decoupling);
   options.verification = verification;
   auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, options);
   // Precomputed 1 kHz samples (set-up outside the timed region).
@@ -399,12 +400,12 @@ const bool registered = [] {
       benchmark::RegisterBenchmark((name + "/orientation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
                                    qt::orientation_hover(), tau, rc::Decoupling::On);
       benchmark::RegisterBenchmark((name + "/orientation/warm/tau:" + tau_label(tau)).c_str(), solver_warm_trajectory,
-                                   name, tau, rc::Verification::Auto);
+                                   name, tau, rc::Verification::Auto, rc::Decoupling::On);
     }
     // The same row without the perturbation check's indicators (as before
     // they existed): the in-loop cost of Verification::Auto is the ratio.
     benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/verification:off").c_str(), solver_warm_trajectory,
-                                 name, 1.0, rc::Verification::Off);
+                                 name, 1.0, rc::Verification::Off, rc::Decoupling::On);
     benchmark::RegisterBenchmark((name + "/translation/same-problem").c_str(), solver_same_problem, name,
                                  qt::translation_problem(), rc::Decoupling::On);
     benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,
@@ -418,6 +419,9 @@ const bool registered = [] {
                                    qt::orientation_hover(), 1.0, rc::Decoupling::Off);
       benchmark::RegisterBenchmark((name + "/translation/same-problem/decoupling:off").c_str(), solver_same_problem,
                                    name, qt::translation_problem(), rc::Decoupling::Off);
+      // coupled either way: the price of the group search on a coupled problem
+      benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/decoupling:off").c_str(), solver_warm_trajectory,
+                                   name, 1.0, rc::Verification::Auto, rc::Decoupling::Off);
     }
     // backward-*: dense DRE integration costs O(n^3) per RHS (CVODE's
     // finite-difference Jacobian O(n^2) RHS more) and grows linearly with
@@ -455,8 +459,8 @@ const bool registered = [] {
     const std::string prefix = "kernels:" + std::string(rc::kernels::to_string(set)) + "/";
     benchmark::RegisterBenchmark(
         (prefix + "lyapunov-negative/orientation/warm/tau:1").c_str(),
-        with_kernel_set<decltype(&solver_warm_trajectory), std::string, double, rc::Verification>, set,
-        &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0, rc::Verification::Auto);
+        with_kernel_set<decltype(&solver_warm_trajectory), std::string, double, rc::Verification, rc::Decoupling>, set,
+        &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0, rc::Verification::Auto, rc::Decoupling::On);
     benchmark::RegisterBenchmark(
         (prefix + "lyapunov-negative/translation/cold/tau:1").c_str(),
         with_kernel_set<decltype(&solver_cold_fixed), std::string, rc::SubsystemProblem, double, rc::Decoupling>, set,
