@@ -101,12 +101,14 @@ bool DecoupledClosedForm::plan(const Problem& p, const Eigen::Matrix<double, 6, 
   const auto coupled = [&](Eigen::Index i, Eigen::Index j) {
     return p.A(i, j) != 0.0 || p.A(j, i) != 0.0 || S(i, j) != 0.0 || p.Q(i, j) != 0.0 || p.F(i, j) != 0.0;
   };
-  // (S, Q, F are symmetric; A is read both ways.) Quick refusal of a
-  // connected coupling graph (the orientation subsystem's, at every step of a
-  // flight): one pass over the states in order, expanding those reached so
-  // far, stops once every state is reached (the orientation subsystem: after
-  // rows 0 and 3). A state reached only after its turn is not expanded, so
-  // the pass can miss a connection, never invent one: the union-find decides then.
+  // Quick refusal of a connected coupling graph (the orientation
+  // subsystem's, at every step of a flight): one pass over the states in
+  // order, expanding those reached so far, stops once every state is reached
+  // (the orientation subsystem: after rows 0 and 3). It reads A both ways and
+  // S, Q, F one way (symmetric up to rounding); a state reached only after
+  // its turn is not expanded. So the pass can miss a connection, never invent
+  // one: when it does not reach every state, the union-find (every entry,
+  // both ways) decides.
   unsigned reached = 1u;
   for (int k = 0; k < 6 && reached != 0x3fu; ++k) {
     if (!(reached & (1u << k))) continue;
