@@ -10,7 +10,9 @@
 //     K   = K_ss + P^-1
 //
 // For a frozen problem this is exact (the paper's "approximation" is only the
-// neglected state dependence).
+// neglected state dependence). At 6 x 3, a problem whose states fall into
+// uncoupled groups of at most 3 states is solved group by group
+// (decoupled_closed_form.hpp; options.decoupling).
 //
 // How E is found: with the sign-function CARE method (default) both roots are
 // known and E = (K_other - K_ss)^-1 exactly (D = K_other - K_ss solves
