@@ -9,14 +9,15 @@
 // solver of the group's size, and K is assembled from the groups' answers.
 // The translation subsystem at hover is three 2-state problems (one per axis,
 // all three identical); the orientation subsystem at rest (q = 1, zero body
-// rates) is three 2-state problems too (one per body axis, two identical for
-// a symmetric airframe). A group whose A, S, Q and F equal an earlier
+// rates) is three 2-state problems too (one per body axis; the x and y axes
+// are identical for the airframe's Ixx = Iyy). A group whose A, S, Q and F equal an earlier
 // group's entry for entry (K depends on B and R only through S) gets a copy
 // of that group's K and report.
 //
 // Groups of at most kMaxGroupSize states are served; a problem with a larger
 // group is solved coupled. The combined report is the conservative one: the
-// worst group's status (its message names the group and its states), the
+// first failing group's status (its message names the group and its states;
+// the groups after it are not solved), the
 // largest relative residual and error estimate (for block-diagonal matrices
 // max_g ||X_g|| / ||Y_g|| bounds ||X||_F / ||Y||_F), the smallest rcond, the
 // largest spectral abscissa, the Frobenius norm of the block-diagonal
