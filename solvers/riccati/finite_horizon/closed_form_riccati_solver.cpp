@@ -418,6 +418,7 @@ void ClosedFormRiccatiSolver<N, M>::do_solve(const Problem& p, double horizon_s,
     if (!reuse && decoupled_ && decoupled_->solve(p, coupling_.compute(p.B, p.R), horizon_s, result)) {
       // solved group by group: what verification_wanted() reads comes from the groups
       decoupled_groups_ = decoupled_->groups();
+      repeated_groups_ = decoupled_->repeated_groups();
       hardness_ = decoupled_->hardness();
       terminal_is_root_ = decoupled_->terminal_is_root();
       cache_valid_ = false;  // the coupled cache is not this problem's

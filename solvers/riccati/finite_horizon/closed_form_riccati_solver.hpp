@@ -125,6 +125,8 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// Uncoupled groups the last problem was solved in (decoupled_closed_form.hpp;
   /// 6 x 3 with options.decoupling On), 1 when it was solved coupled.
   [[nodiscard]] int decoupled_groups() const { return decoupled_groups_; }
+  /// Of those, groups equal to an earlier one, whose K was copied (0 when solved coupled).
+  [[nodiscard]] int repeated_groups() const { return decoupled_groups_ > 1 ? repeated_groups_ : 0; }
 
  protected:
   void do_solve(const Problem& problem, double horizon_s, Result& result) override;
@@ -152,6 +154,7 @@ class ClosedFormRiccatiSolver final : public FiniteHorizonRiccatiSolver<N, M> {
   /// 6 x 3 only (null otherwise, and with options.decoupling Off)
   std::unique_ptr<DecoupledClosedForm> decoupled_;
   int decoupled_groups_ = 1;
+  int repeated_groups_ = 0;
   CareRootTracker<N, M> tracker_;
   LyapunovSolver lyapunov_;
   InputCoupling<N, M> coupling_;

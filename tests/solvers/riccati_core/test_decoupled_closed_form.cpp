@@ -35,10 +35,13 @@ TEST(DecoupledClosedForm, QuadrotorSubsystemsSplitIntoTheirAxesOnlyWhereTheyAreU
     auto solver = closed_form(root, rc::Decoupling::On);
     ASSERT_TRUE(solver.solve(qt::translation_problem(), 1.0).ok());
     EXPECT_EQ(solver.decoupled_groups(), 3);  // (x, vx), (y, vy), (z, vz)
+    EXPECT_EQ(solver.repeated_groups(), 2);   // the same problem on every axis: one is solved
     ASSERT_TRUE(solver.solve(qt::orientation_hover(), 1.0).ok());
     EXPECT_EQ(solver.decoupled_groups(), 3);  // (q_i, omega_i) per body axis at rest
+    EXPECT_EQ(solver.repeated_groups(), 1);   // Ixx = Iyy: the y axis copies the x axis
     ASSERT_TRUE(solver.solve(qt::orientation_along_trajectory(0.37), 1.0).ok());
     EXPECT_EQ(solver.decoupled_groups(), 1);  // body rates couple the axes
+    EXPECT_EQ(solver.repeated_groups(), 0);
     auto coupled = closed_form(root, rc::Decoupling::Off);
     ASSERT_TRUE(coupled.solve(qt::translation_problem(), 1.0).ok());
     EXPECT_EQ(coupled.decoupled_groups(), 1);
