@@ -172,10 +172,7 @@ CareReport CareSolver::solve_schur(const Eigen::Ref<const Matrix>& A, const Eige
     int twin = 0;
     while (twin < g && !groups_.same_blocks(g, twin, A, S, Q)) ++twin;
     if (twin < g) {
-      const auto twin_states = groups_.states(twin);
-      for (Eigen::Index j = 0; j < k; ++j)  // disjoint entries: no aliasing, no temporary
-        for (Eigen::Index i = 0; i < k; ++i)
-          assembled_X_(states(i), states(j)) = assembled_X_(twin_states(i), twin_states(j));
+      groups_.copy_block(g, twin, assembled_X_);
       ++report.repeated_groups;
       continue;
     }

@@ -64,7 +64,6 @@ class StateGroups {
     return count_;
   }
 
-  [[nodiscard]] int count() const { return count_; }
   /// The states of group g (0 <= g < count()), ascending; valid after find() > 1.
   [[nodiscard]] auto states(int g) const { return states_.segment(start_(g), start_(g + 1) - start_(g)); }
   [[nodiscard]] Eigen::Index size(int g) const { return start_(g + 1) - start_(g); }
@@ -73,6 +72,14 @@ class StateGroups {
     std::string names;
     for (const int state : states(g)) names += (names.empty() ? "" : ", ") + std::to_string(state);
     return "decoupled group " + std::to_string(g + 1) + " of " + std::to_string(count_) + " (states " + names + ")";
+  }
+  /// matrix's (g, g) block := its (h, h) block (groups of one size: a twin's
+  /// answer copied). Entry by entry: the blocks are disjoint, so no temporary.
+  template <class Matrix>
+  void copy_block(int g, int h, Matrix& matrix) const {
+    const auto sg = states(g), sh = states(h);
+    for (Eigen::Index j = 0; j < sg.size(); ++j)
+      for (Eigen::Index i = 0; i < sg.size(); ++i) matrix(sg(i), sg(j)) = matrix(sh(i), sh(j));
   }
   /// True if groups g and h have the same size and every matrix has the
   /// same entries on g's block as on h's (rows and columns in state order).

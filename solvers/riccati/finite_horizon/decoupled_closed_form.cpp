@@ -155,10 +155,7 @@ bool DecoupledClosedForm::solve(const Problem& p, const Eigen::Matrix<double, 6,
   for (int g = 0; g < count; ++g) {
     const int twin = twin_[static_cast<std::size_t>(g)];
     if (twin >= 0) {  // the same problem as group `twin`: the same K, the same report
-      const auto states = groups_.states(g), twin_states = groups_.states(twin);
-      for (Eigen::Index j = 0; j < states.size(); ++j)  // disjoint entries: no aliasing
-        for (Eigen::Index i = 0; i < states.size(); ++i)
-          result.K(states(i), states(j)) = result.K(twin_states(i), twin_states(j));
+      groups_.copy_block(g, twin, result.K);
       exponential_norm_squared += group_exponential_squared[static_cast<std::size_t>(twin)];
       group_hardness_[static_cast<std::size_t>(g)] = group_hardness_[static_cast<std::size_t>(twin)];
       continue;
