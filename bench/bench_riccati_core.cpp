@@ -116,9 +116,10 @@ void warm_along(benchmark::State& state, Solver& solver, const std::vector<Probl
 }
 
 void solver_warm_trajectory(benchmark::State& state, std::string name, double tau, rc::Verification verification,
-                            rc::Decoupling decoupling) {
+                            rc::Decoupling decoupling, rc::WarmStart warm_start) {
   rc::RiccatiSolverOptions options = with_decoupling(decoupling);
   options.verification = verification;
+  options.warm_start = warm_start;
   auto solver = rc::riccati_solver_registry().create<rc::SubsystemRiccatiSolver>(name, options);
   // Precomputed 1 kHz samples (set-up outside the timed region).
   std::vector<rc::SubsystemProblem> samples;
@@ -400,12 +401,12 @@ const bool registered = [] {
       benchmark::RegisterBenchmark((name + "/orientation/cold/tau:" + tau_label(tau)).c_str(), solver_cold_fixed, name,
                                    qt::orientation_hover(), tau, rc::Decoupling::On);
       benchmark::RegisterBenchmark((name + "/orientation/warm/tau:" + tau_label(tau)).c_str(), solver_warm_trajectory,
-                                   name, tau, rc::Verification::Auto, rc::Decoupling::On);
+                                   name, tau, rc::Verification::Auto, rc::Decoupling::On, rc::WarmStart::On);
     }
     // The same row without the perturbation check's indicators (as before
     // they existed): the in-loop cost of Verification::Auto is the ratio.
     benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/verification:off").c_str(), solver_warm_trajectory,
-                                 name, 1.0, rc::Verification::Off, rc::Decoupling::On);
+                                 name, 1.0, rc::Verification::Off, rc::Decoupling::On, rc::WarmStart::On);
     benchmark::RegisterBenchmark((name + "/translation/same-problem").c_str(), solver_same_problem, name,
                                  qt::translation_problem(), rc::Decoupling::On);
     benchmark::RegisterBenchmark((name + "/orientation/same-problem").c_str(), solver_same_problem, name,
@@ -421,8 +422,14 @@ const bool registered = [] {
                                    name, qt::translation_problem(), rc::Decoupling::Off);
       // coupled either way: the price of the group search on a coupled problem
       benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/decoupling:off").c_str(), solver_warm_trajectory,
-                                   name, 1.0, rc::Verification::Auto, rc::Decoupling::Off);
+                                   name, 1.0, rc::Verification::Auto, rc::Decoupling::Off, rc::WarmStart::On);
     }
+    // The sign-function CARE warm-started by the chord iteration
+    // (chord_care_roots.hpp) on the rows above; the same row solving every
+    // problem by the sign function:
+    if (name.rfind("lyapunov-", 0) == 0 || name == "steady-state")
+      benchmark::RegisterBenchmark((name + "/orientation/warm/tau:1/warm_start:off").c_str(), solver_warm_trajectory,
+                                   name, 1.0, rc::Verification::Auto, rc::Decoupling::On, rc::WarmStart::Off);
     // backward-*: dense DRE integration costs O(n^3) per RHS (CVODE's
     // finite-difference Jacobian O(n^2) RHS more) and grows linearly with
     // tau: the size sweep runs at the shortest horizon only (n = 48 at
@@ -457,10 +464,11 @@ const bool registered = [] {
   benchmark::RegisterBenchmark("inline/multiply-6x6", multiply_6x6, false);
   for (rc::kernels::KernelSet set : rc::kernels::supported_kernel_sets()) {
     const std::string prefix = "kernels:" + std::string(rc::kernels::to_string(set)) + "/";
-    benchmark::RegisterBenchmark(
-        (prefix + "lyapunov-negative/orientation/warm/tau:1").c_str(),
-        with_kernel_set<decltype(&solver_warm_trajectory), std::string, double, rc::Verification, rc::Decoupling>, set,
-        &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0, rc::Verification::Auto, rc::Decoupling::On);
+    benchmark::RegisterBenchmark((prefix + "lyapunov-negative/orientation/warm/tau:1").c_str(),
+                                 with_kernel_set<decltype(&solver_warm_trajectory), std::string, double,
+                                                 rc::Verification, rc::Decoupling, rc::WarmStart>,
+                                 set, &solver_warm_trajectory, std::string("lyapunov-negative"), 1.0,
+                                 rc::Verification::Auto, rc::Decoupling::On, rc::WarmStart::On);
     benchmark::RegisterBenchmark(
         (prefix + "lyapunov-negative/translation/cold/tau:1").c_str(),
         with_kernel_set<decltype(&solver_cold_fixed), std::string, rc::SubsystemProblem, double, rc::Decoupling>, set,

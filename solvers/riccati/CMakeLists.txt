@@ -5,6 +5,7 @@ target_sources(qsddre_solvers PRIVATE
   care/care_condition.cpp
   care/care_driver.cpp
   care/care_solver.cpp
+  care/chord_care_roots.cpp
   care/extended_pencil_care.cpp
   care/sign_function_care.cpp
   exponential/matrix_exponential.cpp

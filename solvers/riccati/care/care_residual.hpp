@@ -13,13 +13,24 @@
 
 namespace qsddre::riccati {
 
+//
+// At fixed size X must be symmetric (every root the fixed-size methods return
+// is symmetrised): A^T X is then formed as (X A)^T, the same products summed
+// in the same order, so three plain products (the runtime-dispatched 6 x 6
+// kernels, small_product.hpp) instead of two and one through a transposed
+// operand. On return work holds S X.
 template <class MatA, class MatS, class MatQ, class MatX, class Scratch>
 double care_relative_residual(const MatA& A, const MatS& S, const MatQ& Q, const MatX& X, Scratch& work,
                               Scratch& residual) {
+  if constexpr (Scratch::RowsAtCompileTime != Eigen::Dynamic) {
+    multiply(work, X, A);
+    residual = Q + work + work.transpose();
+  } else {
+    residual = Q;
+    multiply_add(residual, A.transpose(), X);
+    multiply_add(residual, X, A);
+  }
   multiply(work, S, X);
-  residual = Q;
-  multiply_add(residual, A.transpose(), X);
-  multiply_add(residual, X, A);
   multiply_subtract(residual, X, work);
   return residual.norm() / std::max({X.norm(), Q.norm(), std::numeric_limits<double>::min()});
 }

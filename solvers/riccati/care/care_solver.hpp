@@ -98,8 +98,11 @@ enum class CareStatus {
 /// How the closed-form and steady-state solvers find the CARE root(s)
 /// (finite_horizon/care_root_tracker.hpp):
 /// SignFunction: both roots from one matrix sign function of the Hamiltonian
-///   (sign_function_care.hpp); no warm start (it does not need one), falls back to
-///   Schur when it fails. The fastest on the quadrotor subsystems.
+///   (sign_function_care.hpp), falls back to Schur when it fails. With
+///   warm_start On (fixed sizes), a problem after a solved one is first
+///   given to the chord iteration from the last pair of roots
+///   (chord_care_roots.hpp), which refuses rather than guesses. The fastest
+///   on the quadrotor subsystems.
 /// Schur: ordered Schur form of the Hamiltonian for every new problem.
 /// Newton: Newton–Kleinman from the previous root when warm_start is On
 ///   (Schur for the first call and as fall-back).

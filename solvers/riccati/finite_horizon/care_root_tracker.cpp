@@ -19,7 +19,11 @@ bool CareRootTracker<N, M>::same_as_last(const Problem& p) const {
 template <int N, int M>
 CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S) {
   const SignCareReport sign = sign_.solve(p.A, S, p.Q, options_);
-  if (!sign.ok()) {  // the CARE driver decides (Schur or pencil, FERR), and names the reason if it fails too
+  sign_iterations_ = sign.iterations;
+  if (!sign.ok()) {
+    if constexpr (kChord)
+      chord_.forget();  // the driver gives one root: no pair to start from  // the CARE driver decides (Schur or
+                        // pencil, FERR), and names the reason if it fails too
     CareDriverOptions driver_options;
     driver_options.root = options_.root;
     driver_options.kernel.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;
@@ -40,11 +44,47 @@ CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S)
     root_gap_inverse_ = sign_.inverse_root_gap();
   other_root_ = stabilizing ? sign_.anti_stabilizing() : sign_.stabilizing();
   have_root_gap_inverse_ = true;
+  if constexpr (kChord)
+    if (warm_start_ == WarmStart::On) chord_.remember(sign_.stabilizing(), sign_.anti_stabilizing());
   CareReport report;
   report.iterations = sign.iterations;
   report.relative_residual = stabilizing ? sign.stabilizing_relative_residual : sign.anti_stabilizing_relative_residual;
   report.rcond_u11 = sign.basis_conditioning;
   return report;
+}
+
+template <int N, int M>
+bool CareRootTracker<N, M>::solve_by_chord(const Problem& p, const MatN& S, CareReport& report) {
+  if constexpr (kChord) {
+    if (warm_start_ != WarmStart::On) return false;
+    if (!chord_.ready()) {
+      chord_.skip();  // the back-off after a refusal, if any
+      return false;
+    }
+    const ChordCareReport chord = chord_.solve(p.A, S, p.Q, options_);
+    if (!chord.ok) return false;
+    const bool stabilizing = options_.root == RootSign::Stabilizing;
+    candidate_ = stabilizing ? chord_.stabilizing() : chord_.anti_stabilizing();
+    other_root_ = stabilizing ? chord_.anti_stabilizing() : chord_.stabilizing();
+    // (X- - X+)^-1 for the stabilising root, (X+ - X-)^-1 for the anti-stabilising one
+    if (stabilizing)
+      root_gap_inverse_ = -chord_.inverse_root_gap();
+    else
+      root_gap_inverse_ = chord_.inverse_root_gap();
+    have_root_gap_inverse_ = true;
+    report = CareReport{};
+    report.iterations = chord.corrections;
+    report.warm_started = true;
+    report.relative_residual =
+        stabilizing ? chord.stabilizing_relative_residual : chord.anti_stabilizing_relative_residual;
+    report.rcond_u11 = chord.gap_conditioning;
+    return true;
+  } else {
+    (void)p;
+    (void)S;
+    (void)report;
+    return false;
+  }
 }
 
 template <int N, int M>
@@ -54,7 +94,7 @@ CareReport CareRootTracker<N, M>::solve(const Problem& p, const MatN& S) {
   have_root_gap_inverse_ = false;
   CareReport report;
   if (method_ == CareMethod::SignFunction) {
-    report = solve_by_sign(p, S);
+    if (!solve_by_chord(p, S, report)) report = solve_by_sign(p, S);
   } else if (method_ == CareMethod::Newton && warm_start_ == WarmStart::On && have_root_ && root_.rows() == n) {
     report = care_.solve_newton(p.A, S, p.Q, root_, options_, candidate_);
     report.warm_started = true;

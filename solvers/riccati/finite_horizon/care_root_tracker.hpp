@@ -6,7 +6,11 @@
 // the Hamiltonian (sign_function_care.hpp); root_gap_inverse() is then available too. When
 // the sign iteration fails or is inaccurate, the CARE driver decides
 // (care_driver.hpp: Schur or extended pencil, accepted by its forward error
-// bound; report.fell_back) and only the requested root is known.
+// bound; report.fell_back) and only the requested root is known. With
+// WarmStart::On at fixed size, a problem after a solved one is first given
+// to the chord iteration from the last pair of roots (chord_care_roots.hpp:
+// both roots and E, report.warm_started); when it refuses, the sign function
+// solves the problem and its roots are the next starting point.
 // CareMethod::Schur: ordered Schur method for every new problem.
 // CareMethod::Newton with WarmStart::On: Newton–Kleinman from the previous
 // root, which falls back to the Schur method when it does not converge to the
@@ -17,9 +21,11 @@
 // successful one) reuses the root without solving.
 
 #include <Eigen/Core>
+#include <type_traits>
 
 #include "solvers/riccati/care/care_driver.hpp"
 #include "solvers/riccati/care/care_solver.hpp"
+#include "solvers/riccati/care/chord_care_roots.hpp"
 #include "solvers/riccati/care/sign_function_care.hpp"
 #include "solvers/riccati/finite_horizon/finite_horizon_riccati_solver.hpp"
 
@@ -46,9 +52,20 @@ class CareRootTracker {
   /// The opposite root of the last successful solve() when the sign method
   /// gave both (the stabilising one for an anti-stabilising tracker); otherwise nullptr.
   [[nodiscard]] const MatN* other_root() const { return have_root_gap_inverse_ ? &other_root_ : nullptr; }
-  void reset() { have_root_ = false; }
+  /// Sign-function steps of the solve the current roots descend from (the
+  /// last sign solve; chord solves keep it): what the closed forms' hardness
+  /// indicator reads, a property of the problem's spectrum, not of the warm start.
+  [[nodiscard]] int sign_iterations() const { return sign_iterations_; }
+  void reset() {
+    have_root_ = false;
+    if constexpr (kChord) chord_.forget();
+  }
 
  private:
+  static constexpr bool kChord = N != Eigen::Dynamic;
+  struct NoChord {};
+  /// Both roots by the chord iteration, true when it accepted them.
+  bool solve_by_chord(const Problem& problem, const MatN& S, CareReport& report);
   CareReport solve_by_sign(const Problem& problem, const MatN& S);
 
   CareOptions options_;
@@ -57,6 +74,8 @@ class CareRootTracker {
   CareSolver care_;
   CareDriver driver_;  ///< the sign method's fallback
   SignFunctionCare<N> sign_;
+  std::conditional_t<kChord, ChordCareRoots<N == Eigen::Dynamic ? 1 : N>, NoChord> chord_;
+  int sign_iterations_ = 0;
   bool have_root_ = false;
   bool have_root_gap_inverse_ = false;
   MatN root_, root_gap_inverse_, other_root_, candidate_;

@@ -123,7 +123,8 @@ bool ClosedFormRiccatiSolver<N, M>::prepare(const Problem& p, Result& result) {
   hardness_.root_cancellation = root_cancellation;
   if (options_.verification == Verification::Auto) {  // only Auto uses them
     hardness_.sign_function = options_.care_method == CareMethod::SignFunction && !care.fell_back;
-    hardness_.care_iterations = care.iterations;
+    // the sign function's steps on this problem or on the one its chord warm start descends from
+    hardness_.care_iterations = tracker_.sign_iterations();
     multiply(work_, exponent_.transpose(), exponent_);
     multiply(work2_, exponent_, exponent_.transpose());
     const double acl_norm2 = exponent_.squaredNorm();

@@ -1,8 +1,9 @@
 // The two kernel sets of solvers/riccati/dense/kernels (baseline and
 // AVX2 + FMA, chosen at run time) give the same results to rounding: the same
 // pivots, determinant and singularity verdicts, inverses and solves within the
-// backward-error bound of either, products within the classical error bound
-// against a long-double reference, and the same finite-horizon gains on the
+// backward-error bound of either, products (and the chord step's packed
+// product) within the classical error bound against a long-double
+// reference, and the same finite-horizon gains on the
 // quadrotor's subsystems. Also the QSDDRE_KERNELS override's bad input.
 #include <gtest/gtest.h>
 
@@ -227,6 +228,40 @@ TEST_F(VectorKernels, ProductsMeetTheErrorBound) {
                    bound_accumulate.array())
                       .all())
           << k::to_string(set);
+    }
+  }
+}
+
+// One chord step (chord_care_roots.hpp): step = -unpack(L^-1 pack(R)) on
+// symmetric 6 x 6 matrices, the upper triangle packed column by column.
+// Each set within the classical bound gamma_21 |L^-1| |pack(R)| of a
+// long-double reference, and the step exactly symmetric.
+TEST_F(VectorKernels, SymmetricOperatorStepsMeetTheErrorBound) {
+  std::mt19937 rng(41);
+  std::normal_distribution<double> gauss;
+  using Mat = Eigen::Matrix<double, 6, 6>;
+  const double gamma = 21 * kUnitRoundoff / (1 - 21 * kUnitRoundoff);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Matrix<double, 24, 21> inverse_operator = Eigen::Matrix<double, 24, 21>::Zero();
+    for (double& x : inverse_operator.topRows<21>().reshaped()) x = gauss(rng) * std::pow(10.0, gauss(rng));
+    Mat residual;
+    for (double& x : residual.reshaped()) x = gauss(rng);
+    residual = (residual + residual.transpose()).eval();
+    Eigen::Matrix<double, 21, 1> packed;
+    for (int j = 0, c = 0; j < 6; ++j)
+      for (int i = 0; i <= j; ++i) packed(c++) = residual(i, j);
+    const Eigen::Matrix<long double, 21, 1> exact =
+        -(inverse_operator.topRows<21>().cast<long double>() * packed.cast<long double>());
+    const Eigen::Matrix<double, 21, 1> bound = gamma * (inverse_operator.topRows<21>().cwiseAbs() * packed.cwiseAbs());
+    for (k::KernelSet set : k::supported_kernel_sets()) {
+      k::set_kernel_set(set);
+      Mat step;
+      k::active_kernels().apply_symmetric_operator_6(step.data(), inverse_operator.data(), residual.data());
+      EXPECT_TRUE(step == step.transpose()) << k::to_string(set);
+      for (int j = 0, c = 0; j < 6; ++j)
+        for (int i = 0; i <= j; ++i, ++c)
+          EXPECT_LE(std::abs(static_cast<long double>(step(i, j)) - exact(c)), bound(c))
+              << k::to_string(set) << " entry (" << i << ", " << j << ")";
     }
   }
 }

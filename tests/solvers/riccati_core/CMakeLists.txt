@@ -16,6 +16,9 @@ qsddre_add_test(test_riccati_slicot SOURCES test_slicot.cpp test_care_driver.cpp
   LIBS qsddre_test_support ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
 qsddre_add_test(test_care_reference_oracle SOURCES test_care_reference_oracle.cpp
   LIBS qsddre_test_support qsddre_multiprecision ${QSDDRE_SLICOT_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} gfortran)
-# The closed forms group by group against the multiprecision oracle.
+# The closed forms group by group, and the chord warm start of the sign
+# function, against the multiprecision oracle.
 qsddre_add_test(test_decoupled_closed_form SOURCES test_decoupled_closed_form.cpp
+  LIBS qsddre_test_support qsddre_multiprecision)
+qsddre_add_test(test_chord_care_roots SOURCES test_chord_care_roots.cpp
   LIBS qsddre_test_support qsddre_multiprecision)

@@ -33,6 +33,9 @@ struct KernelTable {
   void (*multiply_6)(double* dst, const double* a, const double* b);
   void (*multiply_add_6)(double* dst, const double* a, const double* b);
   void (*multiply_subtract_6)(double* dst, const double* a, const double* b);
+  /// One chord step of the 6 x 6 CARE (chord_care_roots.hpp): step = -L^-1(residual)
+  /// on symmetric 6 x 6 matrices, L^-1 24 x 21 (rows 21-23 zero)
+  void (*apply_symmetric_operator_6)(double* step, const double* inverse_operator, const double* residual);
 };
 
 /// "baseline", "avx2_fma"

@@ -347,4 +347,45 @@ void multiply_column_major(double* dst, const double* a, const double* b) {
   }
 }
 
+// step = -unpack(L^-1 pack(residual)) for symmetric kN x kN matrices in
+// column-major storage, L^-1 column-major with kPadded rows (a whole number of
+// kWidth-entry vectors, rows kUnknowns.. zero) and kUnknowns = kN (kN + 1) / 2
+// columns; pack takes the upper triangle column by column (entry (i, j),
+// i <= j, at j (j + 1) / 2 + i) and unpack writes it to both triangles
+// (chord_care_roots.hpp: one chord step). The product goes column by column,
+// each column a chain of whole-vector multiply-adds in ascending column order.
+template <int kN, int kPadded>
+void apply_symmetric_operator(double* step, const double* inverse_operator, const double* residual) {
+  constexpr int kUnknowns = kN * (kN + 1) / 2;
+  constexpr int kLanes = kPadded % kWidth == 0 ? kWidth : (kPadded % 2 == 0 ? 2 : 1);
+  static_assert(kPadded >= kUnknowns && kPadded % kLanes == 0, "padded rows: whole vectors");
+  double packed[kUnknowns];
+  for (int j = 0, c = 0; j < kN; ++j)
+    for (int i = 0; i <= j; ++i) packed[c++] = residual[j * kN + i];
+  double result[kPadded];
+  if constexpr (kLanes > 1) {
+    using Vector = typename VectorOf<kLanes>::type;
+    constexpr int kVectors = kPadded / kLanes;
+    Vector sum[kVectors];
+    _Pragma("GCC unroll 16") for (int v = 0; v < kVectors; ++v) {
+      load(sum[v], inverse_operator + v * kLanes);
+      sum[v] *= packed[0];
+    }
+    for (int c = 1; c < kUnknowns; ++c) {
+      _Pragma("GCC unroll 16") for (int v = 0; v < kVectors; ++v) {
+        Vector column;
+        load(column, inverse_operator + c * kPadded + v * kLanes);
+        sum[v] += column * packed[c];
+      }
+    }
+    _Pragma("GCC unroll 16") for (int v = 0; v < kVectors; ++v) store(result + v * kLanes, sum[v]);
+  } else {
+    for (int r = 0; r < kPadded; ++r) result[r] = inverse_operator[r] * packed[0];
+    for (int c = 1; c < kUnknowns; ++c)
+      for (int r = 0; r < kPadded; ++r) result[r] += inverse_operator[c * kPadded + r] * packed[c];
+  }
+  for (int j = 0, c = 0; j < kN; ++j)
+    for (int i = 0; i <= j; ++i, ++c) step[j * kN + i] = step[i * kN + j] = -result[c];
+}
+
 }  // namespace

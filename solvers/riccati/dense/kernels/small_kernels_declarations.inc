@@ -6,3 +6,4 @@ int solve_column_major_6(double* a, double* b, double* pivots);
 void multiply_6(double* dst, const double* a, const double* b);
 void multiply_add_6(double* dst, const double* a, const double* b);
 void multiply_subtract_6(double* dst, const double* a, const double* b);
+void apply_symmetric_operator_6(double* step, const double* inverse_operator, const double* residual);

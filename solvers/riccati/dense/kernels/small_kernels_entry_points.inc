@@ -19,3 +19,6 @@ void multiply_add_6(double* dst, const double* a, const double* b) {
 void multiply_subtract_6(double* dst, const double* a, const double* b) {
   multiply_column_major<6, -1>(dst, a, b);
 }
+void apply_symmetric_operator_6(double* step, const double* inverse_operator, const double* residual) {
+  apply_symmetric_operator<6, 24>(step, inverse_operator, residual);
+}

@@ -1,0 +1,230 @@
+// Both CARE roots by a warm-started chord iteration (see chord_care_roots.hpp).
+#include "solvers/riccati/care/chord_care_roots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#ifdef CHORD_TRACE
+#include <cstdio>
+#endif
+
+#include "solvers/riccati/care/care_residual.hpp"
+#include "solvers/riccati/dense/small_inverse.hpp"
+#include "solvers/riccati/dense/small_product.hpp"
+
+namespace qsddre::riccati {
+
+namespace {
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon();
+// The inverse operator's pivots: below this spread L is singular to working
+// precision (the sign function's test on its Newton steps' pivots).
+constexpr double kMinPivotRatio = 1e2 * kUnitRoundoff;
+// A step that no longer contracts but is within this factor of the rounding
+// level n u ||X||_F is noise: the iteration has reached its floor.
+constexpr double kFloorSteps = 4.0;
+
+// Position of entry (i, j), i <= j, of a symmetric N x N matrix among its
+// independent entries (the upper triangle, column by column).
+constexpr int upper_index(int i, int j) { return j * (j + 1) / 2 + i; }
+
+// Cholesky without pivoting: true if d is positive definite to working
+// precision (every pivot positive). d is not modified.
+template <int N>
+bool positive_definite(const Eigen::Matrix<double, N, N>& d) {
+  Eigen::Matrix<double, N, N> l = d;
+  for (int j = 0; j < N; ++j) {
+    double pivot = l(j, j);
+    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
+    if (!(pivot > 0.0)) return false;
+    const double root = std::sqrt(pivot);
+    l(j, j) = root;
+    for (int i = j + 1; i < N; ++i) {
+      double entry = l(i, j);
+      for (int k = 0; k < j; ++k) entry -= l(i, k) * l(j, k);
+      l(i, j) = entry / root;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+template <int N>
+void ChordCareRoots<N>::remember(const MatN& stabilizing, const MatN& anti_stabilizing) {
+  roots_[0].X = stabilizing;
+  roots_[1].X = anti_stabilizing;
+  roots_[0].operator_valid = roots_[1].operator_valid = false;
+  have_roots_ = true;
+  have_previous_ = false;
+}
+
+// L(Y) = M^T Y + Y M on the upper triangle: column (k, l) is the image of the
+// symmetric basis matrix e_k e_l^T + e_l e_k^T (halved when k = l), whose
+// entry (i, j) is M_ki [j = l] + M_li [j = k] + [i = k] M_lj + [i = l] M_kj.
+template <int N>
+bool ChordCareRoots<N>::form_operator(Root& root, const MatN& X, const MatN& A, const MatN& S) {
+  work_ = A;
+  multiply_subtract(work_, S, X);  // M = A - S X
+  const MatN& M = work_;
+  for (int l = 0; l < N; ++l) {
+    for (int k = 0; k <= l; ++k) {
+      MatN& image = step_;  // scratch
+      image.setZero();
+      for (int i = 0; i < N; ++i) {
+        image(i, l) += M(k, i);
+        image(i, k) += M(l, i);
+        image(k, i) += M(l, i);
+        image(l, i) += M(k, i);
+      }
+      const double half = k == l ? 0.5 : 1.0;
+      const int column = upper_index(k, l);
+      for (int j = 0; j < N; ++j)
+        for (int i = 0; i <= j; ++i) operator_(upper_index(i, j), column) = half * image(i, j);
+    }
+  }
+  const SmallInverseReport inverse = invert_in_place(operator_);
+  root.operator_valid = !inverse.singular && inverse.pivot_ratio() > kMinPivotRatio;
+  root.inverse_operator.setZero();
+  root.inverse_operator.template topRows<kUnknowns>() = operator_;
+  return root.operator_valid;
+}
+
+// One chord step on raw storage: at 6 x 6 through the runtime-dispatched
+// kernels (AVX2 + FMA where the CPU has them; kernel_dispatch.hpp), at the
+// group sizes from the same body compiled inline.
+template <int N>
+void ChordCareRoots<N>::apply_inverse(const Root& root) {
+  if constexpr (N == 6)
+    kernels::active_kernels().apply_symmetric_operator_6(step_.data(), root.inverse_operator.data(), residual_.data());
+  else
+    detail::inline_kernels::apply_symmetric_operator<N, kPadded>(step_.data(), root.inverse_operator.data(),
+                                                                residual_.data());
+}
+
+template <int N>
+bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN& S, const MatN& Q, ChordCareReport& report, double& relative_residual) {
+  const double n = static_cast<double>(N);
+  // the residual at which a root is as accurate as its rounding to double
+  // allows: 2n u, the sign function's rounding level for the 2n x 2n Hamiltonian
+  const double target_residual = 2.0 * n * kUnitRoundoff;
+  double previous_step = std::numeric_limits<double>::infinity();
+  bool formed = false;
+  bool converged = false;
+  for (int corrections = 0;; ++corrections) {
+    relative_residual = care_relative_residual(A, S, Q, X, work_, residual_);  // work_ = S X
+    if (!std::isfinite(relative_residual)) {
+      report.refusal = "the residual is not finite";
+      return false;
+    }
+    if (converged || relative_residual <= target_residual) return true;
+    if (corrections == kMaxCorrections) {
+      report.refusal = "no convergence in kMaxCorrections chord steps";
+      return false;
+    }
+    const double x_norm = X.norm();
+    const auto form_at_this_iterate = [&] {
+      ++report.rebuilds;
+      formed = true;
+      if (form_operator(root, X, A, S)) return true;
+      report.refusal = "the Lyapunov operator of the closed loop is singular to working precision";
+      return false;
+    };
+    if (!root.operator_valid && !form_at_this_iterate()) return false;
+    apply_inverse(root);
+    double step = step_.norm();
+    const double rounding_level = n * kUnitRoundoff * x_norm;
+    if (step > kMaxContraction * previous_step) {  // not contracting
+      // Within kFloorSteps of the rounding level the steps are rounding noise:
+      // after this one the iterate is the answer. Above it the chord is too
+      // slow: L at this iterate (a Newton step).
+      if (step <= kFloorSteps * rounding_level) {
+        X += step_;
+        converged = true;
+        continue;  // the residual of the result is measured at the top
+      }
+      if (formed) {
+        report.refusal = "the chord steps do not contract";
+        return false;
+      }
+      if (!form_at_this_iterate()) return false;
+      apply_inverse(root);
+      step = step_.norm();
+      previous_step = std::numeric_limits<double>::infinity();
+    }
+    if (!std::isfinite(step)) {
+      report.refusal = "a chord step is not finite";
+      return false;
+    }
+    X += step_;
+#ifdef CHORD_TRACE
+    std::printf("  step %.2e x %.2e (u-level %.2e) rate %.2e\n", step, x_norm, rounding_level, step / previous_step);
+#endif
+    ++report.corrections;
+    previous_step = step;
+  }
+}
+
+template <int N>
+ChordCareReport ChordCareRoots<N>::solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options) {
+  ChordCareReport report;
+  if (!have_roots_) {
+    report.refusal = "no previous roots";
+    return report;
+  }
+  if (!solve_pair(A, S, Q, options, report)) {
+    skip_ = backoff_;
+    backoff_ = std::min(2 * backoff_, kMaxBackoff);
+    return report;
+  }
+  backoff_ = kBackoff;
+  for (int r = 0; r < 2; ++r) {
+    roots_[r].previous_X = roots_[r].X;
+    roots_[r].X = trials_[r];
+  }
+  have_previous_ = true;
+  report.ok = true;
+  return report;
+}
+
+template <int N>
+bool ChordCareRoots<N>::solve_pair(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options,
+                                   ChordCareReport& report) {
+  double residuals[2];
+  for (int r = 0; r < 2; ++r) {
+    // linear extrapolation from the last two roots (the problems of a control loop drift smoothly)
+    if (have_previous_)
+      trials_[r] = 2.0 * roots_[r].X - roots_[r].previous_X;
+    else
+      trials_[r] = roots_[r].X;
+    if (!converge(roots_[r], trials_[r], A, S, Q, report, residuals[r])) return false;
+    if (!(residuals[r] <= options.max_relative_residual)) {
+      report.refusal = "a root's relative residual exceeds max_relative_residual";
+      return false;
+    }
+  }
+  report.stabilizing_relative_residual = residuals[0];
+  report.anti_stabilizing_relative_residual = residuals[1];
+  gap_ = trials_[0] - trials_[1];  // D = X+ - X-
+  if (!positive_definite<N>(gap_)) {
+    report.refusal = "X+ - X- is not positive definite: the roots are not the stabilising and anti-stabilising pair";
+    return false;
+  }
+  inverse_root_gap_ = gap_;
+  if (invert_in_place(inverse_root_gap_).singular) {
+    report.refusal = "X+ - X- is singular";
+    return false;
+  }
+  report.gap_conditioning = 1.0 / (gap_.norm() * inverse_root_gap_.norm());
+  if (!(report.gap_conditioning >= options.min_rcond_u11)) {
+    report.refusal = "X+ - X- is ill-conditioned (min_rcond_u11)";
+    return false;
+  }
+  work_ = 0.5 * (inverse_root_gap_ + inverse_root_gap_.transpose());
+  inverse_root_gap_ = work_;
+  return true;
+}
+
+template class ChordCareRoots<6>;
+template class ChordCareRoots<1>;  // DecoupledClosedForm's group sizes
+template class ChordCareRoots<2>;
+template class ChordCareRoots<3>;
+
+}  // namespace qsddre::riccati

@@ -1,0 +1,150 @@
+#pragma once
+// Both CARE roots of a problem near the last one, by a chord iteration from
+// the last roots: the warm start of the sign-function method
+// (care_root_tracker.hpp, WarmStart::On), whose 12 x 12 Newton steps it
+// replaces on the calls of a control loop.
+//
+// For a root X of A^T X + X A - X S X + Q = 0 (paper Eq. 16), Newton's step
+// solves the Lyapunov equation M^T dX + dX M = -R(X), M = A - S X, R the
+// residual. The chord iteration keeps one operator L(Y) = M_ref^T Y + Y M_ref,
+// formed on the N (N + 1) / 2 independent entries of a symmetric Y and
+// inverted once, across its steps and across calls:
+//
+//     X_{k+1} = X_k - L^-1(R(X_k))
+//
+// It converges linearly, with rate ~ ||L^-1 (L_X - L)|| (L_X the operator at
+// the root): at 1 kHz the closed loop moves little between calls. It starts
+// from the linear extrapolation 2 X_last - X_before of the last two calls'
+// roots (the problems of a control loop drift smoothly: on the quadrotor's
+// trajectory the start is then ~1e-7 from the root instead of ~1e-4).
+// When a step contracts by less than kMaxContraction, L is formed again at
+// the current iterate (a Newton step), once per root and call; a second slow
+// step, or more than kMaxCorrections steps, refuses. Measured on the
+// quadrotor's attitude trajectory at 1 kHz (bench/README.md, "The chord warm
+// start"): 7.6 steps per call for both roots, L formed again every ~18 calls.
+//
+// Stopping rule: the relative residual (care_residual.hpp) of the iterate is
+// at most 2n u (the rounding level of the 2n x 2n Hamiltonian, the sign
+// function's), or a step that no longer contracts is within kFloorSteps of
+// the rounding level n u ||X||_F (rounding noise: the iterate after it is
+// the answer). The reported residual is that of the returned root. A problem
+// whose attainable accuracy is coarser is refused and left to the sign
+// function; after a refusal the next kBackoff.. calls go straight to the sign
+// function (the wait doubles with each refusal in a row, up to kMaxBackoff),
+// so problems the chord cannot serve pay little for trying.
+//
+// A result is a promise of the same kind as the sign function's, so it is
+// accepted only when
+//   - both roots converged and their relative residuals are at most
+//     options.max_relative_residual;
+//   - D = X+ - X- is positive definite (Cholesky): then X+ is the
+//     stabilising root and X- the anti-stabilising one. For two solutions,
+//     E = D^-1 solves (A - S X-) E + E (A - S X-)^T = S and
+//     (A - S X+) E + E (A - S X+)^T = -S (subtract the two CAREs), and a
+//     positive definite solution E of such a Lyapunov equation with S >= 0
+//     leaves no eigenvalue of A - S X+ in the open right half-plane and none
+//     of A - S X- in the open left one. An eigenvalue on the imaginary axis
+//     makes L singular (lambda_i + lambda_j = 0), which the pivots of its
+//     inverse show;
+//   - rcond_F(D) >= options.min_rcond_u11, the test the sign function makes
+//     on W12 = -2 D^-1.
+// Otherwise it refuses and the caller runs the sign function, whose roots
+// become the next starting point. Fixed sizes only; no allocation.
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "solvers/riccati/care/care_solver.hpp"
+
+namespace qsddre::riccati {
+
+struct ChordCareReport {
+  bool ok = false;
+  /// why it refused (a static string; empty on success)
+  const char* refusal = "";
+  int corrections = 0;  ///< chord steps, both roots
+  int rebuilds = 0;     ///< operators formed again (Newton steps), both roots
+  double stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  double anti_stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
+  double gap_conditioning = std::numeric_limits<double>::quiet_NaN();  ///< rcond_F(X+ - X-)
+};
+
+template <int N>
+class ChordCareRoots {
+  static_assert(N != Eigen::Dynamic && N >= 1, "fixed sizes only");
+
+ public:
+  static constexpr int kUnknowns = N * (N + 1) / 2;
+  /// A step that shrinks by less than this against the step before forms L again.
+  static constexpr double kMaxContraction = 0.02;
+  /// Chord steps per root and call; more refuses (the sign function costs about as much).
+  static constexpr int kMaxCorrections = 8;
+  /// Calls that skip the chord after a refusal (doubling per refusal in a row, up to kMaxBackoff).
+  static constexpr int kBackoff = 1;
+  static constexpr int kMaxBackoff = 64;
+  using MatN = Eigen::Matrix<double, N, N>;
+
+  /// The roots of a solved problem, the next call's starting point; the
+  /// operators are formed again at the first call (a pending back-off stays).
+  void remember(const MatN& stabilizing, const MatN& anti_stabilizing);
+  /// No roots, no back-off: as constructed.
+  void forget() {
+    have_roots_ = false;
+    skip_ = 0;
+    backoff_ = kBackoff;
+  }
+  /// Whether solve() would try: remembered roots, and no back-off after a refusal pending.
+  [[nodiscard]] bool ready() const { return have_roots_ && skip_ == 0; }
+  /// Counts one call that skips the chord (the back-off after a refusal).
+  void skip() {
+    if (skip_ > 0) --skip_;
+  }
+
+  /// Both roots of A^T X + X A - X S X + Q = 0 from the remembered ones. On
+  /// success they are remembered for the next call; on refusal the roots stay.
+  ChordCareReport solve(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options);
+  [[nodiscard]] const MatN& stabilizing() const { return roots_[0].X; }
+  [[nodiscard]] const MatN& anti_stabilizing() const { return roots_[1].X; }
+  /// (X+ - X-)^-1 (symmetrised), E of Eq. (22) for the anti-stabilising root.
+  [[nodiscard]] const MatN& inverse_root_gap() const { return inverse_root_gap_; }
+
+ private:
+  using Operator = Eigen::Matrix<double, kUnknowns, kUnknowns>;
+  /// Columns padded to whole 4-entry vectors, so that applying L^-1 column by
+  /// column runs on full vectors (rows kUnknowns.. are zero).
+  static constexpr int kPadded = (kUnknowns + 3) / 4 * 4;
+  using PaddedOperator = Eigen::Matrix<double, kPadded, kUnknowns>;
+  struct Root {
+    MatN X;
+    MatN previous_X;  ///< the root of the call before (valid when have_previous_)
+    PaddedOperator inverse_operator;  ///< L^-1 on the upper triangle, column by column
+    bool operator_valid = false;
+  };
+  /// Iterates X (from root.X) to convergence with root's operator, which it
+  /// may form again (kept on refusal: a valid operator, at another point);
+  /// the relative residual of the result into relative_residual.
+  bool converge(Root& root, MatN& X, const MatN& A, const MatN& S, const MatN& Q, ChordCareReport& report,
+                double& relative_residual);
+  /// root's L^-1 for M = A - S X; false when L is singular to working precision.
+  bool form_operator(Root& root, const MatN& X, const MatN& A, const MatN& S);
+  /// step_ = -L^-1(residual_)
+  void apply_inverse(const Root& root);
+  /// Both roots into trials_ and E into inverse_root_gap_; false (report.refusal says why) if refused.
+  bool solve_pair(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options, ChordCareReport& report);
+
+  Root roots_[2];  // [0] stabilising, [1] anti-stabilising
+  MatN trials_[2];
+  MatN work_, residual_, step_, gap_, inverse_root_gap_;
+  Operator operator_;
+  bool have_roots_ = false;
+  bool have_previous_ = false;
+  int skip_ = 0;                 ///< calls left to skip after the last refusal
+  int backoff_ = kBackoff;       ///< the next refusal's skip
+};
+
+extern template class ChordCareRoots<6>;
+extern template class ChordCareRoots<1>;
+extern template class ChordCareRoots<2>;
+extern template class ChordCareRoots<3>;
+
+}  // namespace qsddre::riccati
