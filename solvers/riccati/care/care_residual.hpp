@@ -13,6 +13,15 @@
 
 namespace qsddre::riccati {
 
+/// The relative residual up to which a root counts as solved to the level
+/// the least-squares extraction of the sign function reaches on
+/// well-conditioned problems (~1e-15 on the quadrotor subsystems, this bound
+/// leaving two digits for conditioning): the sign function keeps the roots
+/// of its fast extraction below it (sign_function_care.cpp), and the chord
+/// warm start accepts an iterate that has stopped improving below it
+/// (chord_care_roots.cpp).
+inline constexpr double kWellSolvedCareResidual = 1e-13;
+
 //
 // At fixed size X must be symmetric (every root the fixed-size methods return
 // is symmetrised): A^T X is then formed as (X A)^T, the same products summed

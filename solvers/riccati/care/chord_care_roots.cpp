@@ -8,6 +8,7 @@
 #endif
 
 #include "solvers/riccati/care/care_residual.hpp"
+#include "solvers/riccati/dense/small_cholesky.hpp"
 #include "solvers/riccati/dense/small_inverse.hpp"
 #include "solvers/riccati/dense/small_product.hpp"
 
@@ -24,34 +25,16 @@ constexpr double kFloorSteps = 4.0;
 
 // Position of entry (i, j), i <= j, of a symmetric N x N matrix among its
 // independent entries (the upper triangle, column by column).
-constexpr int upper_index(int i, int j) { return j * (j + 1) / 2 + i; }
-
-// Cholesky without pivoting: true if d is positive definite to working
-// precision (every pivot positive). d is not modified.
-template <int N>
-bool positive_definite(const Eigen::Matrix<double, N, N>& d) {
-  Eigen::Matrix<double, N, N> l = d;
-  for (int j = 0; j < N; ++j) {
-    double pivot = l(j, j);
-    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
-    if (!(pivot > 0.0)) return false;
-    const double root = std::sqrt(pivot);
-    l(j, j) = root;
-    for (int i = j + 1; i < N; ++i) {
-      double entry = l(i, j);
-      for (int k = 0; k < j; ++k) entry -= l(i, k) * l(j, k);
-      l(i, j) = entry / root;
-    }
-  }
-  return true;
+constexpr int upper_index(int i, int j) {
+  return j * (j + 1) / 2 + i;
 }
+
 }  // namespace
 
 template <int N>
 void ChordCareRoots<N>::remember(const MatN& stabilizing, const MatN& anti_stabilizing) {
   roots_[0].X = stabilizing;
   roots_[1].X = anti_stabilizing;
-  roots_[0].operator_valid = roots_[1].operator_valid = false;
   have_roots_ = true;
   have_previous_ = false;
 }
@@ -64,6 +47,9 @@ bool ChordCareRoots<N>::form_operator(Root& root, const MatN& X, const MatN& A, 
   work_ = A;
   multiply_subtract(work_, S, X);  // M = A - S X
   const MatN& M = work_;
+  PaddedOperator& padded = root.inverse_operator;  // diag(L, I), then inverted in place
+  padded.setZero();
+  for (int p = kUnknowns; p < kPadded; ++p) padded(p, p) = 1.0;
   for (int l = 0; l < N; ++l) {
     for (int k = 0; k <= l; ++k) {
       MatN& image = step_;  // scratch
@@ -77,13 +63,20 @@ bool ChordCareRoots<N>::form_operator(Root& root, const MatN& X, const MatN& A, 
       const double half = k == l ? 0.5 : 1.0;
       const int column = upper_index(k, l);
       for (int j = 0; j < N; ++j)
-        for (int i = 0; i <= j; ++i) operator_(upper_index(i, j), column) = half * image(i, j);
+        for (int i = 0; i <= j; ++i) padded(upper_index(i, j), column) = half * image(i, j);
     }
   }
-  const SmallInverseReport inverse = invert_in_place(operator_);
-  root.operator_valid = !inverse.singular && inverse.pivot_ratio() > kMinPivotRatio;
-  root.inverse_operator.setZero();
-  root.inverse_operator.template topRows<kUnknowns>() = operator_;
+  // Column-major storage read as row-major is the transpose, and inverting
+  // the transpose in place leaves the inverse in column-major storage.
+  double pivots[kPadded];
+  int accepted = 0;
+  if constexpr (kPadded == 24)
+    accepted = kernels::active_kernels().invert_row_major_24(padded.data(), pivots);
+  else
+    accepted = detail::inline_kernels::invert_row_major<kPadded>(padded.data(), pivots);
+  // L's own pivots (the block diagonal keeps the identity's out of L's columns)
+  const SmallInverseReport inverse = detail::report_of_pivots<kUnknowns>(pivots, std::min(accepted, kUnknowns));
+  root.operator_valid = accepted == kPadded && !inverse.singular && inverse.pivot_ratio() > kMinPivotRatio;
   return root.operator_valid;
 }
 
@@ -96,11 +89,12 @@ void ChordCareRoots<N>::apply_inverse(const Root& root) {
     kernels::active_kernels().apply_symmetric_operator_6(step_.data(), root.inverse_operator.data(), residual_.data());
   else
     detail::inline_kernels::apply_symmetric_operator<N, kPadded>(step_.data(), root.inverse_operator.data(),
-                                                                residual_.data());
+                                                                 residual_.data());
 }
 
 template <int N>
-bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN& S, const MatN& Q, ChordCareReport& report, double& relative_residual) {
+bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN& S, const MatN& Q,
+                                 ChordCareReport& report, double& relative_residual) {
   const double n = static_cast<double>(N);
   // the residual at which a root is as accurate as its rounding to double
   // allows: 2n u, the sign function's rounding level for the 2n x 2n Hamiltonian
@@ -123,6 +117,7 @@ bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN&
     const auto form_at_this_iterate = [&] {
       ++report.rebuilds;
       formed = true;
+      root.calls_served = 0;
       if (form_operator(root, X, A, S)) return true;
       report.refusal = "the Lyapunov operator of the closed loop is singular to working precision";
       return false;
@@ -131,17 +126,33 @@ bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN&
     apply_inverse(root);
     double step = step_.norm();
     const double rounding_level = n * kUnitRoundoff * x_norm;
-    if (step > kMaxContraction * previous_step) {  // not contracting
-      // Within kFloorSteps of the rounding level the steps are rounding noise:
-      // after this one the iterate is the answer. Above it the chord is too
-      // slow: L at this iterate (a Newton step).
+    if (step > kMaxContraction * previous_step) {  // contracting too slowly
+      // At the floor the residual's rounding sets, the steps are noise: an
+      // iterate that has stopped improving with its residual within
+      // kWellSolvedCareResidual, or whose step is within kFloorSteps of the
+      // rounding level, is the answer (with the residual measured).
+      const bool stagnating = step > kMaxSlowContraction * previous_step;
+      if (stagnating && relative_residual <= kWellSolvedCareResidual) return true;
       if (step <= kFloorSteps * rounding_level) {
         X += step_;
         converged = true;
         continue;  // the residual of the result is measured at the top
       }
-      if (formed) {
-        report.refusal = "the chord steps do not contract";
+      // Above it: L at this iterate (a Newton step). Forming L costs about
+      // what the sign function does, so only an operator that has served
+      // kMinCallsPerOperator calls is formed again; without that a step that
+      // still contracts by kMaxSlowContraction goes on with the operator as it is.
+      const bool may_form = !formed && root.calls_served >= kMinCallsPerOperator;
+      if (!may_form) {
+        if (!stagnating) {
+          X += step_;
+          ++report.corrections;
+          previous_step = step;
+          continue;
+        }
+        report.refusal =
+            formed ? "the chord steps do not contract"
+                   : "the problems change too fast for the chord: its operator would be formed again too soon";
         return false;
       }
       if (!form_at_this_iterate()) return false;
@@ -169,12 +180,18 @@ ChordCareReport ChordCareRoots<N>::solve(const MatN& A, const MatN& S, const Mat
     report.refusal = "no previous roots";
     return report;
   }
-  if (!solve_pair(A, S, Q, options, report)) {
+  for (Root& root : roots_) ++root.calls_served;  // this call, whatever its outcome
+  const bool accepted = solve_pair(A, S, Q, options, report);
+  // the work of this call, in chord steps (a refusal: plus the sign function after it)
+  const double work = report.corrections + kFormationWork * report.rebuilds + kFixedWork + (accepted ? 0.0 : kSignWork);
+  average_work_ += (work - average_work_) / kWorkAveraging;
+  if (!accepted || average_work_ > kSignWork) {  // refused, or dearer than the sign function lately: back off
     skip_ = backoff_;
     backoff_ = std::min(2 * backoff_, kMaxBackoff);
-    return report;
+  } else {
+    backoff_ = kBackoff;
   }
-  backoff_ = kBackoff;
+  if (!accepted) return report;
   for (int r = 0; r < 2; ++r) {
     roots_[r].previous_X = roots_[r].X;
     roots_[r].X = trials_[r];
@@ -203,7 +220,7 @@ bool ChordCareRoots<N>::solve_pair(const MatN& A, const MatN& S, const MatN& Q, 
   report.stabilizing_relative_residual = residuals[0];
   report.anti_stabilizing_relative_residual = residuals[1];
   gap_ = trials_[0] - trials_[1];  // D = X+ - X-
-  if (!positive_definite<N>(gap_)) {
+  if (!certainly_positive_definite<N>(gap_)) {
     report.refusal = "X+ - X- is not positive definite: the roots are not the stabilising and anti-stabilising pair";
     return false;
   }

@@ -18,20 +18,29 @@
 // roots (the problems of a control loop drift smoothly: on the quadrotor's
 // trajectory the start is then ~1e-7 from the root instead of ~1e-4).
 // When a step contracts by less than kMaxContraction, L is formed again at
-// the current iterate (a Newton step), once per root and call; a second slow
-// step, or more than kMaxCorrections steps, refuses. Measured on the
-// quadrotor's attitude trajectory at 1 kHz (bench/README.md, "The chord warm
-// start"): 7.6 steps per call for both roots, L formed again every ~18 calls.
+// the current iterate (a Newton step), at most once per root and call, and
+// only for an operator that has served kMinCallsPerOperator calls (forming
+// one costs about what the sign function does); otherwise a step that still
+// contracts by kMaxSlowContraction goes on with the operator as it is. A
+// slower step, or more than kMaxCorrections steps, refuses.
 //
 // Stopping rule: the relative residual (care_residual.hpp) of the iterate is
 // at most 2n u (the rounding level of the 2n x 2n Hamiltonian, the sign
-// function's), or a step that no longer contracts is within kFloorSteps of
-// the rounding level n u ||X||_F (rounding noise: the iterate after it is
-// the answer). The reported residual is that of the returned root. A problem
-// whose attainable accuracy is coarser is refused and left to the sign
-// function; after a refusal the next kBackoff.. calls go straight to the sign
-// function (the wait doubles with each refusal in a row, up to kMaxBackoff),
-// so problems the chord cannot serve pay little for trying.
+// function's); or the steps have stopped improving at the floor the
+// residual's rounding sets: a stagnating step with the residual within
+// kWellSolvedCareResidual, or a step within kFloorSteps of the rounding
+// level n u ||X||_F. The reported residual is that of the returned root.
+//
+// Back-off: after a refusal, and after an accepted call while the average
+// work of the recent calls (kFormationWork: chord steps and formations
+// counted at their measured cost) exceeds the sign function's, the next
+// kBackoff.. calls go straight to the sign function (the wait doubles each
+// time in a row, up to kMaxBackoff). Problems that move too fast for the
+// chord (the standard Monte Carlo campaign's recoveries from large attitude
+// errors: a formation on every other call) then cost what the sign function
+// costs, and those it serves well (the quadrotor's trajectory at 1 kHz:
+// 7.6 steps per call for both roots, a formation every ~18 calls;
+// bench/README.md, "The chord warm start") keep it.
 //
 // A result is a promise of the same kind as the sign function's, so it is
 // accepted only when
@@ -79,17 +88,39 @@ class ChordCareRoots {
   static constexpr double kMaxContraction = 0.02;
   /// Chord steps per root and call; more refuses (the sign function costs about as much).
   static constexpr int kMaxCorrections = 8;
-  /// Calls that skip the chord after a refusal (doubling per refusal in a row, up to kMaxBackoff).
+  /// Calls an operator must have served before a slow step may form it again
+  /// (forming one costs about what the sign function does: 37k against 32k
+  /// instructions at 6 x 6, callgrind); a slow step before that refuses.
+  static constexpr int kMinCallsPerOperator = 4;
+  /// Until then (or after forming it in this call) a step that shrinks by at
+  /// least this much goes on with the operator; a slower one refuses.
+  static constexpr double kMaxSlowContraction = 0.25;
+  /// The cost model of the back-off, in chord steps (a residual and an
+  /// application of L^-1: 1.7k instructions at 6 x 6, callgrind): forming L
+  /// costs 37k instructions, the rest of an accepted call (the final
+  /// residuals, the pair check, E) 3.5k, the sign function with its
+  /// extraction and residuals 36k.
+  static constexpr double kFormationWork = 22.0;
+  static constexpr double kFixedWork = 2.0;
+  static constexpr double kSignWork = 21.0;
+  /// Calls the average work is taken over (exponential weights 1/kWorkAveraging).
+  static constexpr double kWorkAveraging = 8.0;
+  /// Calls that skip the chord after a refusal, or after an accepted call
+  /// while the average work exceeds the sign function's (doubling each time
+  /// in a row, up to kMaxBackoff).
   static constexpr int kBackoff = 1;
   static constexpr int kMaxBackoff = 64;
   using MatN = Eigen::Matrix<double, N, N>;
 
-  /// The roots of a solved problem, the next call's starting point; the
-  /// operators are formed again at the first call (a pending back-off stays).
+  /// The roots of a solved problem, the next call's starting point. The
+  /// operators (formed at earlier closed loops: the chord only needs an
+  /// approximate one) and a pending back-off stay.
   void remember(const MatN& stabilizing, const MatN& anti_stabilizing);
   /// No roots, no back-off: as constructed.
   void forget() {
     have_roots_ = false;
+    average_work_ = 0.0;
+    roots_[0].operator_valid = roots_[1].operator_valid = false;
     skip_ = 0;
     backoff_ = kBackoff;
   }
@@ -109,16 +140,18 @@ class ChordCareRoots {
   [[nodiscard]] const MatN& inverse_root_gap() const { return inverse_root_gap_; }
 
  private:
-  using Operator = Eigen::Matrix<double, kUnknowns, kUnknowns>;
-  /// Columns padded to whole 4-entry vectors, so that applying L^-1 column by
-  /// column runs on full vectors (rows kUnknowns.. are zero).
+  /// The operator padded to whole 4-entry vectors, diag(L, I): applying its
+  /// inverse column by column, and inverting it, run on full vectors.
   static constexpr int kPadded = (kUnknowns + 3) / 4 * 4;
-  using PaddedOperator = Eigen::Matrix<double, kPadded, kUnknowns>;
+  using PaddedOperator = Eigen::Matrix<double, kPadded, kPadded>;
   struct Root {
     MatN X;
     MatN previous_X;  ///< the root of the call before (valid when have_previous_)
-    PaddedOperator inverse_operator;  ///< L^-1 on the upper triangle, column by column
+    /// diag(L, I)^-1 (column-major): L^-1 on the upper triangle, column by
+    /// column, in the first kUnknowns columns, zero below row kUnknowns there
+    PaddedOperator inverse_operator;
     bool operator_valid = false;
+    int calls_served = 0;  ///< calls since the operator was formed (refused ones too)
   };
   /// Iterates X (from root.X) to convergence with root's operator, which it
   /// may form again (kept on refusal: a valid operator, at another point);
@@ -135,11 +168,11 @@ class ChordCareRoots {
   Root roots_[2];  // [0] stabilising, [1] anti-stabilising
   MatN trials_[2];
   MatN work_, residual_, step_, gap_, inverse_root_gap_;
-  Operator operator_;
   bool have_roots_ = false;
   bool have_previous_ = false;
-  int skip_ = 0;                 ///< calls left to skip after the last refusal
-  int backoff_ = kBackoff;       ///< the next refusal's skip
+  int skip_ = 0;               ///< calls left to skip after the last refusal
+  double average_work_ = 0.0;  ///< of the recent calls, in chord steps (see kFormationWork)
+  int backoff_ = kBackoff;     ///< the next refusal's skip
 };
 
 extern template class ChordCareRoots<6>;

@@ -31,10 +31,10 @@ constexpr double kTryNewtonSchulz = 0.1;
 // taken as it is. Measured before the last step: orientation 1.4e-14
 // (5.3 x 2n u) at hover, translation 7e-16 (after its second Newton step).
 constexpr double kDefectFloor = 10.0;
-// Residual up to which the roots from W12 alone are kept: the level the
-// least-squares extraction reaches on well-conditioned problems (~1e-15 on
-// the quadrotor subsystems); above it the least-squares extraction is run.
-constexpr double kFastExtractionResidual = 1e-13;
+// Residual up to which the roots from W12 alone are kept
+// (kWellSolvedCareResidual, care_residual.hpp); above it the least-squares
+// extraction is run.
+constexpr double kFastExtractionResidual = kWellSolvedCareResidual;
 
 // Quadrant (i, j) of a 2n x 2n matrix and the top / bottom n rows of a
 // 2n x n one, as fixed-size blocks when N is fixed: Eigen then unrolls and

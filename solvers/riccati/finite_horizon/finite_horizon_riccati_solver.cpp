@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "solvers/common/format.hpp"
+#include "solvers/riccati/dense/small_cholesky.hpp"
 #include "solvers/riccati/dense/symmetry.hpp"
 
 namespace qsddre::riccati {
@@ -25,7 +26,11 @@ template <class Mat>
 bool certainly_psd(const Mat& X) {
   using Plain = Eigen::Matrix<double, Mat::RowsAtCompileTime, Mat::ColsAtCompileTime>;
   const Plain symmetric_part = 0.5 * (X + X.transpose());
-  if (Eigen::LLT<Plain>(symmetric_part).info() == Eigen::Success) return true;
+  if constexpr (Mat::RowsAtCompileTime != Eigen::Dynamic) {
+    if (certainly_positive_definite(symmetric_part)) return true;
+  } else if (Eigen::LLT<Plain>(symmetric_part).info() == Eigen::Success) {
+    return true;
+  }
   Eigen::LDLT<Plain> ldlt(symmetric_part);
   return ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() >= 0.0).all();
 }

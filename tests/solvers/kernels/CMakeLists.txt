@@ -6,7 +6,7 @@ if(TARGET qsddre_kernels_avx2_fma)
   # The AVX2 object defines its six entry points and nothing else.
   add_test(NAME kernel_symbols_avx2_fma
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:qsddre_kernels_avx2_fma>"
-      -DNAMESPACE=qsddre::riccati::kernels::avx2_fma:: -DEXPECTED_ENTRY_POINTS=7
+      -DNAMESPACE=qsddre::riccati::kernels::avx2_fma:: -DEXPECTED_ENTRY_POINTS=8
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.cmake)
   # ... and the check can fail: an object with a weak symbol and a stray global.
   add_library(qsddre_leaky_kernel_fixture OBJECT leaky_kernel_fixture.cpp)

@@ -2,7 +2,7 @@
 # symbol (nm types W, w, V, v, u: the linker may pick such a copy for
 # baseline callers, which then run AVX2 code on any CPU) and no global symbol
 # outside the kernel set's namespace. Run: cmake -DNM=nm -DOBJECTS=a.o;b.o
-# -DNAMESPACE=qsddre::riccati::kernels::avx2_fma:: -DEXPECTED_ENTRY_POINTS=7 -P
+# -DNAMESPACE=qsddre::riccati::kernels::avx2_fma:: -DEXPECTED_ENTRY_POINTS=8 -P
 # check_kernel_symbols.cmake. With -DEXPECT_REJECTED=name;... (the test of
 # the check itself) it passes only if it rejects exactly those symbols.
 if(NOT OBJECTS)

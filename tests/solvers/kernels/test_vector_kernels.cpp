@@ -51,8 +51,10 @@ RawInversion<N> raw_invert(k::KernelSet set, const Eigen::Matrix<double, N, N>& 
   RawInversion<N> out{a, {}, 0};
   if constexpr (N == 6)
     out.count = k::active_kernels().invert_row_major_6(out.inverse.data(), out.pivots);
-  else
+  else if constexpr (N == 12)
     out.count = k::active_kernels().invert_row_major_12(out.inverse.data(), out.pivots);
+  else
+    out.count = k::active_kernels().invert_row_major_24(out.inverse.data(), out.pivots);
   return out;
 }
 
@@ -107,6 +109,7 @@ TEST_F(VectorKernels, InversesAgreeOnRandomMatrices) {
       const std::string label = "trial " + std::to_string(trial) + ", cond 1e" + std::to_string(decades);
       expect_same_inversion<6>(random_matrix_with_spread<6>(rng, decades), "6x6 " + label);
       expect_same_inversion<12>(random_matrix_with_spread<12>(rng, decades), "12x12 " + label);
+      expect_same_inversion<24>(random_matrix_with_spread<24>(rng, decades), "24x24 " + label);
     }
   }
 }

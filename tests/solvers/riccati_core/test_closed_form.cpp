@@ -83,14 +83,16 @@ TEST(ClosedForm, SignFunctionRouteEqualsSchurRoute) {
       EXPECT_TRUE(qsddre::testing::matrices_near(r_sign.K, r_schur.K, 1e-10)) << name << " step " << step;
       EXPECT_FALSE(r_sign.diagnostics.fell_back) << name << " step " << step << ": the sign iteration converged";
     }
-    // The closed forms' chord warm start (chord_care_roots.hpp) answers most
-    // of the orientation problems, within the bound above (measured: 130 of
-    // 200 at this 10-20 ms spacing, the rest refused or in the back-off after
-    // a refusal; the translation problems go to the group solvers). steady-state
-    // has one tracker for both subsystems: the chord from one subsystem's
-    // roots to the other's problem is refused, and the back-off then sends
-    // most calls straight to the sign function.
-    if (std::string(name) != "steady-state") EXPECT_GE(sign->counters().warm_starts, 100) << name;
+    // Some of the orientation problems are the chord warm start's
+    // (chord_care_roots.hpp), checked by the bound above like the rest:
+    // measured 16 of 200 for the closed forms. At this 10-20 ms spacing its
+    // operator must be formed again on most calls, which costs more than the
+    // sign function, so it backs off (at 1 kHz it answers ~all of them:
+    // test_chord_care_roots.cpp). steady-state has one tracker for both
+    // subsystems, and the chord from one's roots to the other's problem is refused.
+    if (std::string(name) != "steady-state") {
+      EXPECT_GE(sign->counters().warm_starts, 10) << name;
+    }
   }
 }
 

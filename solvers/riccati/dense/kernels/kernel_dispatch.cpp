@@ -20,14 +20,15 @@ namespace avx2_fma {
 
 namespace {
 
-constexpr KernelTable kBaselineTable{KernelSet::Baseline,           baseline::invert_row_major_6,
-                                     baseline::invert_row_major_12, baseline::solve_column_major_6,
-                                     baseline::multiply_6,          baseline::multiply_add_6,
-                                     baseline::multiply_subtract_6, baseline::apply_symmetric_operator_6};
+constexpr KernelTable kBaselineTable{
+    KernelSet::Baseline,           baseline::invert_row_major_6,   baseline::invert_row_major_12,
+    baseline::invert_row_major_24, baseline::solve_column_major_6, baseline::multiply_6,
+    baseline::multiply_add_6,      baseline::multiply_subtract_6,  baseline::apply_symmetric_operator_6};
 #if QSDDRE_HAVE_AVX2_FMA_KERNELS
 constexpr KernelTable kAvx2FmaTable{KernelSet::Avx2Fma,
                                     avx2_fma::invert_row_major_6,
                                     avx2_fma::invert_row_major_12,
+                                    avx2_fma::invert_row_major_24,
                                     avx2_fma::solve_column_major_6,
                                     avx2_fma::multiply_6,
                                     avx2_fma::multiply_add_6,

@@ -29,6 +29,7 @@ struct KernelTable {
   KernelSet set;
   int (*invert_row_major_6)(double* a, double* pivots);
   int (*invert_row_major_12)(double* a, double* pivots);
+  int (*invert_row_major_24)(double* a, double* pivots);  ///< the chord's padded operator (chord_care_roots.hpp)
   int (*solve_column_major_6)(double* a, double* b, double* pivots);  ///< b <- a^-1 b, b 6 x 6
   void (*multiply_6)(double* dst, const double* a, const double* b);
   void (*multiply_add_6)(double* dst, const double* a, const double* b);

@@ -191,11 +191,14 @@ int gauss_jordan_vector_step(double* a, double* pivots, int* row_of_pivot, doubl
 // the scalar form ran 1.6x slower under AVX2). Each entry gets the
 // operations of the scalar form in the same order, so the results are the
 // same to the bit.
-template <int kN>
+// kUnrolled: the unrolled pivot steps where the build has them (6 x 6,
+// 12 x 12); the vector loop for larger orders, whose unrolled code would be
+// tens of kilobytes (24 x 24: the chord's Lyapunov operator).
+template <int kN, bool kUnrolled = kUnrolledPivots>
 int invert_row_major(double* a, double* pivots) {
   constexpr int kLanes = row_vector_width<kN>();
   int row_of_pivot[kN];
-  if constexpr (kLanes > 1 && kUnrolledPivots) {
+  if constexpr (kLanes > 1 && kUnrolled) {
     double column[kN];
     for (int i = 0; i < kN; ++i) column[i] = a[i * kN];
     const int count = gauss_jordan_vector_step<kN, kLanes, 0>(a, pivots, row_of_pivot, column);
@@ -360,8 +363,8 @@ void apply_symmetric_operator(double* step, const double* inverse_operator, cons
   constexpr int kLanes = kPadded % kWidth == 0 ? kWidth : (kPadded % 2 == 0 ? 2 : 1);
   static_assert(kPadded >= kUnknowns && kPadded % kLanes == 0, "padded rows: whole vectors");
   double packed[kUnknowns];
-  for (int j = 0, c = 0; j < kN; ++j)
-    for (int i = 0; i <= j; ++i) packed[c++] = residual[j * kN + i];
+  _Pragma("GCC unroll 8") for (int j = 0; j < kN; ++j)
+    _Pragma("GCC unroll 8") for (int i = 0; i <= j; ++i) packed[j * (j + 1) / 2 + i] = residual[j * kN + i];
   double result[kPadded];
   if constexpr (kLanes > 1) {
     using Vector = typename VectorOf<kLanes>::type;
@@ -371,7 +374,7 @@ void apply_symmetric_operator(double* step, const double* inverse_operator, cons
       load(sum[v], inverse_operator + v * kLanes);
       sum[v] *= packed[0];
     }
-    for (int c = 1; c < kUnknowns; ++c) {
+    _Pragma("GCC unroll 32") for (int c = 1; c < kUnknowns; ++c) {
       _Pragma("GCC unroll 16") for (int v = 0; v < kVectors; ++v) {
         Vector column;
         load(column, inverse_operator + c * kPadded + v * kLanes);
@@ -384,8 +387,9 @@ void apply_symmetric_operator(double* step, const double* inverse_operator, cons
     for (int c = 1; c < kUnknowns; ++c)
       for (int r = 0; r < kPadded; ++r) result[r] += inverse_operator[c * kPadded + r] * packed[c];
   }
-  for (int j = 0, c = 0; j < kN; ++j)
-    for (int i = 0; i <= j; ++i, ++c) step[j * kN + i] = step[i * kN + j] = -result[c];
+  _Pragma("GCC unroll 8") for (int j = 0; j < kN; ++j)
+    _Pragma("GCC unroll 8") for (int i = 0; i <= j; ++i)
+      step[j * kN + i] = step[i * kN + j] = -result[j * (j + 1) / 2 + i];
 }
 
 }  // namespace

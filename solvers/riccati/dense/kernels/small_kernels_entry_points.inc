@@ -7,6 +7,9 @@ int invert_row_major_6(double* a, double* pivots) {
 int invert_row_major_12(double* a, double* pivots) {
   return invert_row_major<12>(a, pivots);
 }
+int invert_row_major_24(double* a, double* pivots) {
+  return invert_row_major<24, false>(a, pivots);
+}
 int solve_column_major_6(double* a, double* b, double* pivots) {
   return solve_column_major<6, 6>(a, b, pivots);
 }
