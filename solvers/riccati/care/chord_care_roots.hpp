@@ -88,9 +88,9 @@ class ChordCareRoots {
   static constexpr double kMaxContraction = 0.02;
   /// Chord steps per root and call; more refuses (the sign function costs about as much).
   static constexpr int kMaxCorrections = 8;
-  /// Calls an operator must have served before a slow step may form it again
-  /// (forming one costs about what the sign function does: 37k against 32k
-  /// instructions at 6 x 6, callgrind); a slow step before that refuses.
+  /// Calls an operator must have served (refused calls included) before a
+  /// slow step may form it again: forming one costs about what the sign
+  /// function does (37k against 36k instructions at 6 x 6, callgrind).
   static constexpr int kMinCallsPerOperator = 4;
   /// Until then (or after forming it in this call) a step that shrinks by at
   /// least this much goes on with the operator; a slower one refuses.
@@ -124,9 +124,9 @@ class ChordCareRoots {
     skip_ = 0;
     backoff_ = kBackoff;
   }
-  /// Whether solve() would try: remembered roots, and no back-off after a refusal pending.
+  /// Whether solve() would try: remembered roots, and no back-off pending.
   [[nodiscard]] bool ready() const { return have_roots_ && skip_ == 0; }
-  /// Counts one call that skips the chord (the back-off after a refusal).
+  /// Counts one call that skips the chord (the back-off).
   void skip() {
     if (skip_ > 0) --skip_;
   }
