@@ -20,10 +20,8 @@ template <int N, int M>
 CareReport CareRootTracker<N, M>::solve_by_sign(const Problem& p, const MatN& S) {
   const SignCareReport sign = sign_.solve(p.A, S, p.Q, options_);
   sign_iterations_ = sign.iterations;
-  if (!sign.ok()) {
-    if constexpr (kChord)
-      chord_.forget();  // the driver gives one root: no pair to start from  // the CARE driver decides (Schur or
-                        // pencil, FERR), and names the reason if it fails too
+  if (!sign.ok()) {  // the CARE driver decides (Schur or pencil, FERR), and names the reason if it fails too
+    if constexpr (kChord) chord_.forget();  // the driver gives one root: no pair to start from
     CareDriverOptions driver_options;
     driver_options.root = options_.root;
     driver_options.kernel.imaginary_axis_tolerance = options_.imaginary_axis_tolerance;
