@@ -3,9 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#ifdef CHORD_TRACE
-#include <cstdio>
-#endif
 
 #include "solvers/riccati/care/care_residual.hpp"
 #include "solvers/riccati/dense/small_cholesky.hpp"
@@ -165,9 +162,6 @@ bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN&
       return false;
     }
     X += step_;
-#ifdef CHORD_TRACE
-    std::printf("  step %.2e x %.2e (u-level %.2e) rate %.2e\n", step, x_norm, rounding_level, step / previous_step);
-#endif
     ++report.corrections;
     previous_step = step;
   }

@@ -231,9 +231,15 @@ TEST(ChordCareRoots, AClosedLoopReachingTheImaginaryAxisFailsWarmAsCold) {
   p.F = Mat6::Identity();
   for (const rc::RootSign root : {rc::RootSign::AntiStabilizing, rc::RootSign::Stabilizing}) {
     rc::ClosedFormRiccatiSolver<6, 3> warm(root, rc::RiccatiSolverOptions{});
-    for (const double damping : {0.1, 0.05, 0.03, 0.02, 0.01, 0.0}) {
+    int warm_answers = 0;
+    // 0.1 falling by 2 % a step to 0.009 (near problems: the chord's), then 0
+    std::vector<double> dampings;
+    for (double d = 0.1; d > 0.009; d *= 0.98) dampings.push_back(d);
+    dampings.push_back(0.0);
+    for (const double damping : dampings) {
       p.A(5, 5) = -damping;
       const auto answer = warm.solve(p, 1.0);
+      warm_answers += answer.ok() && answer.diagnostics.warm_started;
       rc::ClosedFormRiccatiSolver<6, 3> cold(root, rc::RiccatiSolverOptions{});
       const auto reference = cold.solve(p, 1.0);
       if (damping == 0.0) {
@@ -245,6 +251,10 @@ TEST(ChordCareRoots, AClosedLoopReachingTheImaginaryAxisFailsWarmAsCold) {
             << "damping " << damping;
       }
     }
+    std::printf("warm-started answers on the way to the axis: %d of %zu\n", warm_answers, dampings.size() - 1);
+    // the approach is the chord's, not the sign function's after refusals
+    // (measured 114 and 119 of 120 for the two roots)
+    EXPECT_GE(warm_answers, 100);
   }
 }
 
