@@ -9,14 +9,16 @@
 // gemm_pack). Gauss–Jordan does the same n^3 flops as rank-1 updates of a
 // fixed-size matrix, which the compiler vectorises and unrolls.
 //
-// The pivot sequence is that of LU with partial pivoting (the rows below the
-// pivot hold the same Schur complement), so the pivots give what callers used
-// the LU for: their spread as a cheap singularity signal and log|det A| as
-// their sum of logs. Numerically the two are equally backward stable in
-// practice for inversion (Higham, Accuracy and Stability, section 14.4).
-// invert_with_pivots() is what callers use: Gauss–Jordan at fixed size,
-// Eigen's LU at dynamic size (where the blocked kernels pay off), with the
-// same report either way.
+// The pivot sequence is that of LU with partial pivoting of the matrix the
+// elimination sees (the rows below the pivot hold the same Schur complement):
+// A^T for Eigen's column-major storage (see invert_in_place), A itself for
+// row-major. The pivots give what callers used the LU for: their spread as a
+// cheap singularity signal and log|det A| = log|det A^T| as their sum of logs.
+// Numerically the two are equally backward stable in practice for inversion
+// (Higham, Accuracy and Stability, section 14.4). invert_with_pivots() is
+// what callers use: Gauss–Jordan at fixed size, Eigen's LU of A at dynamic
+// size (where the blocked kernels pay off), with the same log|det A| either
+// way and each size's own pivot spread.
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -115,35 +117,46 @@ SmallInverseReport report_of_pivots(const double* pivots, int count) {
   return record.report();
 }
 
+// a <- a^-1 for kN x kN row-major storage a.
 template <int kN>
-SmallInverseReport invert_row_major_in_place(Eigen::Matrix<double, kN, kN, Eigen::RowMajor>& a) {
+SmallInverseReport invert_row_major_storage(double* a) {
   double pivots[kN];
   int count = 0;
   if constexpr (kN == 6)
-    count = kernels::active_kernels().invert_row_major_6(a.data(), pivots);
+    count = kernels::active_kernels().invert_row_major_6(a, pivots);
   else if constexpr (kN == 12)
-    count = kernels::active_kernels().invert_row_major_12(a.data(), pivots);
+    count = kernels::active_kernels().invert_row_major_12(a, pivots);
   else
-    count = inline_kernels::invert_row_major<kN>(a.data(), pivots);
+    count = inline_kernels::invert_row_major<kN>(a, pivots);
   return report_of_pivots<kN>(pivots, count);
 }
 }  // namespace detail
 
 /// a <- a^-1 (a fixed-size square Eigen matrix).
+/// On a singular report a is left partly overwritten. A column-major a is
+/// inverted in its own storage read as row-major, which is a^T: the
+/// elimination leaves (a^T)^-1 = (a^-1)^T row-major, that is a^-1 column-major,
+/// with no copies (two transposing copies were 4 % of the instructions of the
+/// Monte Carlo campaign, callgrind). Its pivots are then those of a^T's LU.
 template <class Mat>
 SmallInverseReport invert_in_place(Mat& a) {
   constexpr int kN = Mat::RowsAtCompileTime;
   static_assert(kN != Eigen::Dynamic && kN == Mat::ColsAtCompileTime, "fixed-size square matrices only");
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> row_major = a;
-  const SmallInverseReport report = detail::invert_row_major_in_place<kN>(row_major);
-  if (!report.singular) a = row_major;
-  return report;
+  using RowMajor = Eigen::Matrix<double, kN, kN, Eigen::RowMajor>;
+  if constexpr (std::is_same_v<Mat, RowMajor> || std::is_same_v<Mat, Eigen::Matrix<double, kN, kN>>) {
+    return detail::invert_row_major_storage<kN>(a.data());
+  } else {  // other storage (maps, blocks): through a row-major copy
+    RowMajor row_major = a;
+    const SmallInverseReport report = detail::invert_row_major_storage<kN>(row_major.data());
+    if (!report.singular) a = row_major;
+    return report;
+  }
 }
 
 /// b <- a^-1 b for a fixed-size square a (destroyed: workspace)
 /// and a right-hand side b with a's row count, by Gauss–Jordan elimination
-/// with partial pivoting on [a | b]. The pivots of LU with partial pivoting,
-/// as in invert_in_place (see the header comment); on a singular report a and b are
+/// with partial pivoting on [a | b]. The pivots of a's LU with partial
+/// pivoting (see the header comment); on a singular report a and b are
 /// left partly overwritten. Cheaper than invert_in_place and a product: no
 /// column interchanges, and b is updated by the same full-width rank-1 steps.
 template <class Mat, class Rhs>
@@ -175,9 +188,9 @@ SmallInverseReport solve_in_place(Mat& a, Rhs& b) {
   return detail::report_of_pivots<kN>(pivots, count);
 }
 
-/// inverse = a^-1, with the pivots of a's LU (partial pivoting). lu is the
-/// caller's workspace, used only at dynamic size. On a singular report the
-/// content of inverse is unspecified.
+/// inverse = a^-1, with the pivots of an LU with partial pivoting (of a^T at
+/// fixed size: invert_in_place). lu is the caller's workspace, used only at
+/// dynamic size. On a singular report the content of inverse is unspecified.
 template <class Mat, class Lu>
 SmallInverseReport invert_with_pivots(const Mat& a, Mat& inverse, Lu& lu) {
   if constexpr (Mat::RowsAtCompileTime != Eigen::Dynamic) {

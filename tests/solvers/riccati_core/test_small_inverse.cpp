@@ -35,8 +35,10 @@ void check_random(unsigned seed, double conditioning_decades) {
   EXPECT_LE((inverse - lu.inverse()).norm() / lu.inverse().norm(), 1e2 * N * 2.2e-16 * cond) << "seed " << seed;
   // A A^-1 = I to ~ n u cond(A) as well.
   EXPECT_LE((A * inverse - Mat::Identity()).norm(), 1e2 * N * 2.2e-16 * cond) << "seed " << seed;
-  // Same pivot sequence as LU with partial pivoting: the same log|det| and pivots.
-  const auto lu_pivots = lu.matrixLU().diagonal().cwiseAbs();
+  // The pivot sequence of LU with partial pivoting of A^T (column-major storage
+  // read as row-major, small_inverse.hpp): the same log|det| and pivots.
+  const Eigen::PartialPivLU<Mat> lu_of_transpose(A.transpose());
+  const auto lu_pivots = lu_of_transpose.matrixLU().diagonal().cwiseAbs();
   // log|det| = sum of log|pivot|: the relative pivot errors (~ n u cond(A) each, see below) add up.
   const double log_det_tolerance = 1e2 * N * N * 2.2e-16 * cond;
   EXPECT_NEAR(report.log_abs_determinant, lu_pivots.array().log().sum(), log_det_tolerance);
@@ -118,7 +120,9 @@ TEST(SmallInverse, LogDeterminantBeyondTheDoubleRange) {
   constexpr int kN = 40;
   const double pivot = 0.75 * std::ldexp(1.0, -100);
   Eigen::Matrix<double, kN, kN> A = pivot * Eigen::Matrix<double, kN, kN>::Identity();
-  A(0, kN - 1) = 1.0;  // off-diagonal: a real elimination, the same pivots
+  // off-diagonal: a real elimination; below A's diagonal is above that of the
+  // A^T the elimination sees (small_inverse.hpp), so no interchange: the same pivots
+  A(kN - 1, 0) = 1.0;
   const auto report = invert_in_place(A);
   ASSERT_FALSE(report.singular);
   const double expected = kN * (std::log(0.75) - 100.0 * std::log(2.0));
@@ -158,10 +162,13 @@ TEST(SmallInverse, DynamicSizeGivesTheSameReportThroughEigensLu) {
   const auto dynamic = invert_with_pivots(Eigen::MatrixXd(A), dynamic_inverse, dynamic_lu);
   ASSERT_FALSE(fixed.singular);
   ASSERT_FALSE(dynamic.singular);
-  // Same pivots (4, 1.75, 2/7: |det| = 2) and inverse, to a few roundings of O(1) numbers.
+  // The same |det| = 2 and inverse, to a few roundings of O(1) numbers; the
+  // pivots of A's LU at dynamic size (4, 1, 1/2), of A^T's at fixed size
+  // (column-major storage read as row-major: 2, 1.5, 2/3).
   EXPECT_NEAR(dynamic.log_abs_determinant, std::log(2.0), 1e-14);
   EXPECT_NEAR(fixed.log_abs_determinant, dynamic.log_abs_determinant, 1e-14);
-  EXPECT_NEAR(fixed.pivot_ratio(), dynamic.pivot_ratio(), 1e-14);
+  EXPECT_NEAR(dynamic.pivot_ratio(), 0.5 / 4.0, 1e-14);
+  EXPECT_NEAR(fixed.pivot_ratio(), (2.0 / 3.0) / 2.0, 1e-14);
   EXPECT_LE((fixed_inverse - dynamic_inverse).norm(), 1e-14);
   Eigen::MatrixXd singular(3, 3);
   singular << 1, 2, 3, 2, 4, 6, 1, 0, 1;
