@@ -30,9 +30,10 @@ add_subdirectory(python)
 
 # The installed package is usable from an outside CMake project
 # (tests/consumer): install into the build tree, configure, build and run.
-# The outside projects get this build's flags, the build type's included
-# (CMake's own RelWithDebInfo default, -O2 -g, made the sanitize preset's
-# plugin build the slowest test).
+# The outside projects get this build's compiler and flags, the build type's
+# included (CMake's own RelWithDebInfo default, -O2 -g, made the sanitize
+# preset's plugin build the slowest test; a sanitized library links only with
+# its own compiler's sanitizer runtime).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" QSDDRE_BUILD_TYPE_UPPER)
 set(QSDDRE_CONFIG_CXX_FLAGS "${CMAKE_CXX_FLAGS_${QSDDRE_BUILD_TYPE_UPPER}}")
 add_test(NAME consumer_package
@@ -41,6 +42,7 @@ add_test(NAME consumer_package
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DCONSUMER_BINARY_DIR=${PROJECT_BINARY_DIR}/consumer
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
     "-DCXX_FLAGS_CONFIG=${QSDDRE_CONFIG_CXX_FLAGS}"
     -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
@@ -62,6 +64,7 @@ if(QSDDRE_BUILD_EXPERIMENTS)
       -DPLUGIN_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/plugin
       -DPLUGIN_BINARY_DIR=${PROJECT_BINARY_DIR}/plugin
       -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
       "-DCXX_FLAGS_CONFIG=${QSDDRE_CONFIG_CXX_FLAGS}"
       -DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}

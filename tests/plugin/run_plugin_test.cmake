@@ -3,7 +3,7 @@
 # experiment binaries with --plugin and checks that the plugin's solver,
 # integrator and controller rows appear in their tables and the plugin in
 # provenance.json. Inputs: QSDDRE_BINARY_DIR, PLUGIN_SOURCE_DIR,
-# PLUGIN_BINARY_DIR, BUILD_TYPE, CXX_FLAGS, CXX_FLAGS_CONFIG (the build type's flags), LINKER_FLAGS.
+# PLUGIN_BINARY_DIR, BUILD_TYPE, CXX_COMPILER, CXX_FLAGS, CXX_FLAGS_CONFIG (the build type's flags), LINKER_FLAGS.
 string(TOUPPER "${BUILD_TYPE}" build_type_upper)
 set(config_flags)
 if(build_type_upper)
@@ -36,7 +36,7 @@ endfunction()
 
 run(${CMAKE_COMMAND} --install ${QSDDRE_BINARY_DIR} --prefix ${prefix})
 run(${CMAKE_COMMAND} -S ${PLUGIN_SOURCE_DIR} -B ${PLUGIN_BINARY_DIR}/build
-  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
   "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" ${config_flags} "-DCMAKE_MODULE_LINKER_FLAGS=${LINKER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${PLUGIN_BINARY_DIR}/build --parallel 2)
 set(plugin ${PLUGIN_BINARY_DIR}/build/libqsddre_test_plugin.so)

@@ -26,6 +26,9 @@ foreach(object IN LISTS OBJECTS)
     if(name MATCHES "^__odr_asan[._]")
       continue()  # AddressSanitizer's one-byte ODR indicator of a global: data, never code
     endif()
+    if(type MATCHES "^[Vv]$" AND name MATCHES "^typeinfo (name )?for [^(]*\\(.*\\)$")
+      continue()  # the RTTI of a function type (clang's UBSan function check): data, never code
+    endif()
     if(type MATCHES "^[WwVvu]$")
       list(APPEND offending "${type} ${name} (weak or unique: a copy the linker may give to baseline code)")
     elseif(type STREQUAL "U")
