@@ -36,11 +36,11 @@
 // counted at their measured cost) exceeds the sign function's, the next
 // kBackoff.. calls go straight to the sign function (the wait doubles each
 // time in a row, up to kMaxBackoff). Problems that move too fast for the
-// chord (the standard Monte Carlo campaign's recoveries from large attitude
-// errors: a formation on every other call) then cost what the sign function
-// costs, and those it serves well (the quadrotor's trajectory at 1 kHz:
-// 7.6 steps per call for both roots, a formation every ~18 calls;
-// bench/README.md, "The chord warm start") keep it.
+// chord then cost what the sign function costs, and those it serves keep it:
+// the quadrotor's trajectory at 1 kHz (7.6 steps per call for both roots, a
+// formation every ~18 calls; bench/README.md, "The chord warm start"), and
+// the standard Monte Carlo campaign's noisy recoveries (74 % of the
+// orientation calls; "Forming the chord's operator less often").
 //
 // A result is a promise of the same kind as the sign function's, so it is
 // accepted only when
@@ -84,13 +84,27 @@ class ChordCareRoots {
 
  public:
   static constexpr int kUnknowns = N * (N + 1) / 2;
-  /// A step that shrinks by less than this against the step before forms L again.
-  static constexpr double kMaxContraction = 0.02;
+  /// A step that shrinks by less than this against the step before forms L
+  /// again. Forming L pays where the operator has gone stale (the closed loop
+  /// has drifted since); where each call starts far from its root (the Monte
+  /// Carlo campaign's noisy recoveries: residuals ~1e-3), the first steps
+  /// contract by ~0.01-0.05 from the linearisation error alone, which a fresh
+  /// operator does not remove. Measured with the back-off's cost model
+  /// (thousand instructions per orientation call: standard campaign / 10 s
+  /// Cobra / the benchmark trajectory; bench/README.md, "Forming the chord's
+  /// operator less often"): 0.02: 36.1 / 17.9 / 18.5; 0.05: 31.0 / 17.3 /
+  /// 19.3; 0.07: 27.9 / 17.8 / 20.5; 0.1: 26.2 / 19.2 / 21.5 (with 0.1 a
+  /// closed loop drifting onto the imaginary axis is served on 71 of 120
+  /// steps instead of 119: test_chord_care_roots).
+  static constexpr double kMaxContraction = 0.05;
   /// Chord steps per root and call; more refuses (the sign function costs about as much).
   static constexpr int kMaxCorrections = 8;
   /// Calls an operator must have served (refused calls included) before a
   /// slow step may form it again: forming one costs about what the sign
   /// function does (37k against 36k instructions at 6 x 6, callgrind).
+  /// More calls (6, 8) starve a problem that drifts steadily: the approach to
+  /// the imaginary axis of test_chord_care_roots was served on 11 and 7 of
+  /// 120 steps instead of 114.
   static constexpr int kMinCallsPerOperator = 4;
   /// Until then (or after forming it in this call) a step that shrinks by at
   /// least this much goes on with the operator; a slower one refuses.
