@@ -63,14 +63,10 @@ bool ChordCareRoots<N>::form_operator(Root& root, const MatN& X, const MatN& A, 
         for (int i = 0; i <= j; ++i) padded(upper_index(i, j), column) = half * image(i, j);
     }
   }
-  // Column-major storage read as row-major is the transpose, and inverting
-  // the transpose in place leaves the inverse in column-major storage.
+  // In place, as invert_in_place does (column-major storage read as
+  // row-major), but with the report of L's own pivots only
   double pivots[kPadded];
-  int accepted = 0;
-  if constexpr (kPadded == 24)
-    accepted = kernels::active_kernels().invert_row_major_24(padded.data(), pivots);
-  else
-    accepted = detail::inline_kernels::invert_row_major<kPadded>(padded.data(), pivots);
+  const int accepted = detail::eliminate_row_major<kPadded>(padded.data(), pivots);
   // L's own pivots (the block diagonal keeps the identity's out of L's columns)
   const SmallInverseReport inverse = detail::report_of_pivots<kUnknowns>(pivots, std::min(accepted, kUnknowns));
   root.operator_valid = accepted == kPadded && !inverse.singular && inverse.pivot_ratio() > kMinPivotRatio;
@@ -139,23 +135,17 @@ bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN&
       // what the sign function does, so only an operator that has served
       // kMinCallsPerOperator calls is formed again; without that a step that
       // still contracts by kMaxSlowContraction goes on with the operator as it is.
-      const bool may_form = !formed && root.calls_served >= kMinCallsPerOperator;
-      if (!may_form) {
-        if (!stagnating) {
-          X += step_;
-          ++report.corrections;
-          previous_step = step;
-          continue;
-        }
+      if (!formed && root.calls_served >= kMinCallsPerOperator) {
+        if (!form_at_this_iterate()) return false;
+        apply_inverse(root);
+        step = step_.norm();
+        previous_step = std::numeric_limits<double>::infinity();
+      } else if (stagnating) {
         report.refusal =
             formed ? "the chord steps do not contract"
                    : "the problems change too fast for the chord: its operator would be formed again too soon";
         return false;
       }
-      if (!form_at_this_iterate()) return false;
-      apply_inverse(root);
-      step = step_.norm();
-      previous_step = std::numeric_limits<double>::infinity();
     }
     if (!std::isfinite(step)) {
       report.refusal = "a chord step is not finite";

@@ -89,22 +89,16 @@ class ChordCareRoots {
   /// has drifted since); where each call starts far from its root (the Monte
   /// Carlo campaign's noisy recoveries: residuals ~1e-3), the first steps
   /// contract by ~0.01-0.05 from the linearisation error alone, which a fresh
-  /// operator does not remove. Measured with the back-off's cost model
-  /// (thousand instructions per orientation call: standard campaign / 10 s
-  /// Cobra / the benchmark trajectory; bench/README.md, "Forming the chord's
-  /// operator less often"): 0.02: 36.1 / 17.9 / 18.5; 0.05: 31.0 / 17.3 /
-  /// 19.3; 0.07: 27.9 / 17.8 / 20.5; 0.1: 26.2 / 19.2 / 21.5 (with 0.1 a
-  /// closed loop drifting onto the imaginary axis is served on 71 of 120
-  /// steps instead of 119: test_chord_care_roots).
+  /// operator does not remove. Chosen on the back-off's cost model and on
+  /// the chord's tests of drifting problems (the values tried and their
+  /// figures: bench/README.md, "Forming the chord's operator less often").
   static constexpr double kMaxContraction = 0.05;
   /// Chord steps per root and call; more refuses (the sign function costs about as much).
   static constexpr int kMaxCorrections = 8;
   /// Calls an operator must have served (refused calls included) before a
   /// slow step may form it again: forming one costs about what the sign
   /// function does (37k against 36k instructions at 6 x 6, callgrind).
-  /// More calls (6, 8) starve a problem that drifts steadily: the approach to
-  /// the imaginary axis of test_chord_care_roots was served on 11 and 7 of
-  /// 120 steps instead of 114.
+  /// More calls starve a problem that drifts steadily (same section).
   static constexpr int kMinCallsPerOperator = 4;
   /// Until then (or after forming it in this call) a step that shrinks by at
   /// least this much goes on with the operator; a slower one refuses.

@@ -117,17 +117,26 @@ SmallInverseReport report_of_pivots(const double* pivots, int count) {
   return record.report();
 }
 
-// a <- a^-1 for kN x kN row-major storage a.
+// a <- a^-1 for kN x kN row-major storage a, pivots[k] the k-th pivot; the
+// count of accepted pivots (kN on success). At 6, 12 and 24 (the chord's
+// padded operator, chord_care_roots.hpp) through the runtime-dispatched
+// kernels, at other sizes inline.
+template <int kN>
+int eliminate_row_major(double* a, double* pivots) {
+  if constexpr (kN == 6)
+    return kernels::active_kernels().invert_row_major_6(a, pivots);
+  else if constexpr (kN == 12)
+    return kernels::active_kernels().invert_row_major_12(a, pivots);
+  else if constexpr (kN == 24)
+    return kernels::active_kernels().invert_row_major_24(a, pivots);
+  else
+    return inline_kernels::invert_row_major<kN>(a, pivots);
+}
+
 template <int kN>
 SmallInverseReport invert_row_major_storage(double* a) {
   double pivots[kN];
-  int count = 0;
-  if constexpr (kN == 6)
-    count = kernels::active_kernels().invert_row_major_6(a, pivots);
-  else if constexpr (kN == 12)
-    count = kernels::active_kernels().invert_row_major_12(a, pivots);
-  else
-    count = inline_kernels::invert_row_major<kN>(a, pivots);
+  const int count = eliminate_row_major<kN>(a, pivots);
   return report_of_pivots<kN>(pivots, count);
 }
 }  // namespace detail
