@@ -33,7 +33,61 @@ void ChordCareRoots<N>::remember(const MatN& stabilizing, const MatN& anti_stabi
   roots_[0].X = stabilizing;
   roots_[1].X = anti_stabilizing;
   have_roots_ = true;
-  have_previous_ = false;
+  history_ = 0;  // the prediction errors measured so far stay: they describe how the problems move
+}
+
+template <int N>
+int ChordCareRoots<N>::prediction_degree() const {
+  int best = 0;
+  for (int degree = 1; degree <= history_; ++degree) {
+    const double error = prediction_error_[degree];
+    if (error < 0.0 || error <= prediction_error_[best]) best = degree;
+  }
+  return best;
+}
+
+// A degree-d prediction X + sum_{k<d} differences[k] misses the new root by
+// its (d+1)-th backward difference: new_1 = X_new - X, then new_(k+1) =
+// new_k - differences[k-1]. One pass over the entries, two at a time (the
+// differences of degree above the history are formed but not used).
+template <int N>
+void ChordCareRoots<N>::record_accepted_roots() {
+  static_assert(kMaxPredictionDegree == 2, "the pass below forms the differences up to the third");
+  using Pair = Eigen::Array2d;
+  using ConstPairMap = Eigen::Map<const Pair>;
+  using PairMap = Eigen::Map<Pair>;
+  Pair sums[kMaxPredictionDegree + 1] = {Pair::Zero(), Pair::Zero(), Pair::Zero()};
+  const auto update = [&sums](const auto& new_root, auto&& x, auto&& first, auto&& second) {
+    const auto new_first = (new_root - x).eval();
+    const auto new_second = (new_first - first).eval();
+    const auto new_third = (new_second - second).eval();
+    sums[0].head(new_first.size()) += new_first * new_first;
+    sums[1].head(new_first.size()) += new_second * new_second;
+    sums[2].head(new_first.size()) += new_third * new_third;
+    x = new_root;
+    first = new_first;
+    second = new_second;
+  };
+  for (int r = 0; r < 2; ++r) {
+    Root& root = roots_[r];
+    double* x = root.X.data();
+    double* first = root.differences[0].data();
+    double* second = root.differences[1].data();
+    const double* new_root = trials_[r].data();
+    int e = 0;
+    for (; e + 1 < N * N; e += 2)
+      update(ConstPairMap(new_root + e), PairMap(x + e), PairMap(first + e), PairMap(second + e));
+    if (e < N * N) {  // an odd number of entries (N = 1, 3)
+      using One = Eigen::Map<Eigen::Array<double, 1, 1>>;
+      update(Eigen::Map<const Eigen::Array<double, 1, 1>>(new_root + e), One(x + e), One(first + e), One(second + e));
+    }
+  }
+  for (int degree = 0; degree <= history_; ++degree) {
+    const double squared_error = sums[degree].sum();
+    double& average = prediction_error_[degree];
+    average = average < 0.0 ? squared_error : average + (squared_error - average) / kPredictionAveraging;
+  }
+  history_ = std::min(history_ + 1, kMaxPredictionDegree);
 }
 
 // L(Y) = M^T Y + Y M on the upper triangle: column (k, l) is the image of the
@@ -101,6 +155,7 @@ bool ChordCareRoots<N>::converge(Root& root, MatN& X, const MatN& A, const MatN&
       report.refusal = "the residual is not finite";
       return false;
     }
+    if (corrections == 0) report.start_relative_residual = std::fmax(report.start_relative_residual, relative_residual);
     if (converged || relative_residual <= target_residual) return true;
     if (corrections == kMaxCorrections) {
       report.refusal = "no convergence in kMaxCorrections chord steps";
@@ -176,11 +231,7 @@ ChordCareReport ChordCareRoots<N>::solve(const MatN& A, const MatN& S, const Mat
     backoff_ = kBackoff;
   }
   if (!accepted) return report;
-  for (int r = 0; r < 2; ++r) {
-    roots_[r].previous_X = roots_[r].X;
-    roots_[r].X = trials_[r];
-  }
-  have_previous_ = true;
+  record_accepted_roots();
   report.ok = true;
   return report;
 }
@@ -189,12 +240,11 @@ template <int N>
 bool ChordCareRoots<N>::solve_pair(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options,
                                    ChordCareReport& report) {
   double residuals[2];
+  const int degree = prediction_degree();
+  report.prediction_degree = degree;
   for (int r = 0; r < 2; ++r) {
-    // linear extrapolation from the last two roots (the problems of a control loop drift smoothly)
-    if (have_previous_)
-      trials_[r] = 2.0 * roots_[r].X - roots_[r].previous_X;
-    else
-      trials_[r] = roots_[r].X;
+    trials_[r] = roots_[r].X;  // the polynomial extrapolation of the last roots (see the header)
+    for (int k = 0; k < degree; ++k) trials_[r] += roots_[r].differences[k];
     if (!converge(roots_[r], trials_[r], A, S, Q, report, residuals[r])) return false;
     if (!(residuals[r] <= options.max_relative_residual)) {
       report.refusal = "a root's relative residual exceeds max_relative_residual";

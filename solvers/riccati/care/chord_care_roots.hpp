@@ -14,9 +14,17 @@
 //
 // It converges linearly, with rate ~ ||L^-1 (L_X - L)|| (L_X the operator at
 // the root): at 1 kHz the closed loop moves little between calls. It starts
-// from the linear extrapolation 2 X_last - X_before of the last two calls'
-// roots (the problems of a control loop drift smoothly: on the quadrotor's
-// trajectory the start is then ~1e-7 from the root instead of ~1e-4).
+// from a polynomial extrapolation of the last calls' roots, of degree 0, 1 or
+// 2: X_last plus the last first difference, plus the last second difference.
+// The error of a degree-d prediction is the (d+1)-th difference of the roots,
+// so each accepted call measures all three; the degree whose recent errors
+// (kPredictionAveraging) are smallest is used. The problems of a control loop
+// drift smoothly, and there the quadratic prediction wins: along the
+// quadrotor's trajectory at 1 kHz the starting relative residual is ~4e-10
+// from it, ~2e-7 from the linear one, ~4e-5 from the last roots (6.2, 9.4
+// and 10.6 chord steps per call). Where measurement noise moves each call's
+// problem (the Monte Carlo campaign: starts ~6e-4 away), extrapolating
+// amplifies the noise and the last roots win.
 // When a step contracts by less than kMaxContraction, L is formed again at
 // the current iterate (a Newton step), at most once per root and call, and
 // only for an operator that has served kMinCallsPerOperator calls (forming
@@ -37,10 +45,10 @@
 // kBackoff.. calls go straight to the sign function (the wait doubles each
 // time in a row, up to kMaxBackoff). Problems that move too fast for the
 // chord then cost what the sign function costs, and those it serves keep it:
-// the quadrotor's trajectory at 1 kHz (7.6 steps per call for both roots, a
-// formation every ~18 calls; bench/README.md, "The chord warm start"), and
-// the standard Monte Carlo campaign's noisy recoveries (74 % of the
-// orientation calls; "Forming the chord's operator less often").
+// the quadrotor's trajectory at 1 kHz (5.8 steps per call for both roots, a
+// formation every ~30 calls), and the standard Monte Carlo campaign's noisy
+// recoveries (84 % of the orientation calls; bench/README.md, "The chord
+// warm start" and the sections after it).
 //
 // A result is a promise of the same kind as the sign function's, so it is
 // accepted only when
@@ -76,6 +84,11 @@ struct ChordCareReport {
   double stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
   double anti_stabilizing_relative_residual = std::numeric_limits<double>::quiet_NaN();
   double gap_conditioning = std::numeric_limits<double>::quiet_NaN();  ///< rcond_F(X+ - X-)
+  /// degree of the extrapolation the call started from (0: the last roots)
+  int prediction_degree = 0;
+  /// the larger relative residual of the two starting points (how far the
+  /// prediction was from the roots; NaN if no iterate was measured)
+  double start_relative_residual = std::numeric_limits<double>::quiet_NaN();
 };
 
 template <int N>
@@ -118,6 +131,12 @@ class ChordCareRoots {
   /// in a row, up to kMaxBackoff).
   static constexpr int kBackoff = 1;
   static constexpr int kMaxBackoff = 64;
+  /// Accepted calls the prediction errors are averaged over (exponential
+  /// weights 1/kPredictionAveraging): a few, so that a change of regime
+  /// (noise to smooth flight) switches the degree within a few calls.
+  static constexpr double kPredictionAveraging = 4.0;
+  /// The highest degree of the extrapolation of the roots.
+  static constexpr int kMaxPredictionDegree = 2;
   using MatN = Eigen::Matrix<double, N, N>;
 
   /// The roots of a solved problem, the next call's starting point. The
@@ -127,6 +146,8 @@ class ChordCareRoots {
   /// No roots, no back-off: as constructed.
   void forget() {
     have_roots_ = false;
+    history_ = 0;
+    for (double& error : prediction_error_) error = -1.0;
     average_work_ = 0.0;
     roots_[0].operator_valid = roots_[1].operator_valid = false;
     skip_ = 0;
@@ -154,7 +175,10 @@ class ChordCareRoots {
   using PaddedOperator = Eigen::Matrix<double, kPadded, kPadded>;
   struct Root {
     MatN X;
-    MatN previous_X;  ///< the root of the call before (valid when have_previous_)
+    /// differences of the roots of the last calls: [0] X - X_before, [1] the
+    /// difference of the last two of those (valid when history_ > 0, > 1;
+    /// zero before, so that the pass that updates them reads no indeterminate value)
+    MatN differences[kMaxPredictionDegree] = {MatN::Zero(), MatN::Zero()};
     /// diag(L, I)^-1 (column-major): L^-1 on the upper triangle, column by
     /// column, in the first kUnknowns columns, zero below row kUnknowns there
     PaddedOperator inverse_operator;
@@ -170,6 +194,14 @@ class ChordCareRoots {
   bool form_operator(Root& root, const MatN& X, const MatN& A, const MatN& S);
   /// step_ = -L^-1(residual_)
   void apply_inverse(const Root& root);
+  /// The degree of the extrapolation for this call: the one with the
+  /// smallest recent error among those the history allows (an unmeasured
+  /// degree counts as best, so a new history tries the highest).
+  [[nodiscard]] int prediction_degree() const;
+  /// After an accepted call: the prediction errors of every degree the
+  /// history allowed (the differences the new roots trials_ make) into the
+  /// averages, the new roots and their differences into the history.
+  void record_accepted_roots();
   /// Both roots into trials_ and E into inverse_root_gap_; false (report.refusal says why) if refused.
   bool solve_pair(const MatN& A, const MatN& S, const MatN& Q, const CareOptions& options, ChordCareReport& report);
 
@@ -177,7 +209,10 @@ class ChordCareRoots {
   MatN trials_[2];
   MatN work_, residual_, step_, gap_, inverse_root_gap_;
   bool have_roots_ = false;
-  bool have_previous_ = false;
+  int history_ = 0;  ///< differences in Root::differences that are valid (0 after remember())
+  /// squared prediction error of each degree, both roots, averaged over the
+  /// recent accepted calls (kPredictionAveraging); < 0: not measured yet
+  double prediction_error_[kMaxPredictionDegree + 1] = {-1.0, -1.0, -1.0};
   int skip_ = 0;               ///< calls left to skip after the last refusal
   double average_work_ = 0.0;  ///< of the recent calls, in chord steps (see kFormationWork)
   int backoff_ = kBackoff;     ///< the next refusal's skip

@@ -78,6 +78,101 @@ TEST(ChordCareRoots, QuadrotorTrajectoryRootsEqualTheSignFunctionsAndTheOracles)
   EXPECT_LE(worst_oracle, 1e-12);
 }
 
+// The chord's starting points along a trajectory sampled every step_s:
+// per accepted call, the extrapolation's degree and how far the start was
+// (the larger relative residual of the two starting roots).
+struct StartingPoints {
+  int accepted = 0;
+  int quadratic = 0;          ///< accepted calls that started from the degree-2 prediction
+  double log_residual = 0.0;  ///< sum of log(start residual) over those
+  double mean_residual() const { return std::exp(log_residual / std::max(quadratic, 1)); }
+};
+
+StartingPoints starts_along_trajectory(double step_s, int calls) {
+  rc::SignFunctionCare<6> sign;
+  rc::ChordCareRoots<6> chord;
+  const rc::CareOptions options;
+  StartingPoints starts;
+  for (int k = 0; k < calls; ++k) {
+    const rc::SubsystemProblem p = qt::orientation_along_trajectory(step_s * k);
+    const Mat6 S = input_weight(p);
+    if (!chord.ready()) {
+      EXPECT_TRUE(sign.solve(p.A, S, p.Q, options).ok());
+      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
+      continue;
+    }
+    const rc::ChordCareReport report = chord.solve(p.A, S, p.Q, options);
+    if (!report.ok) {
+      EXPECT_TRUE(sign.solve(p.A, S, p.Q, options).ok());
+      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
+      continue;
+    }
+    ++starts.accepted;
+    if (report.prediction_degree == 2) {
+      ++starts.quadratic;
+      starts.log_residual += std::log(report.start_relative_residual);
+    }
+  }
+  return starts;
+}
+
+// On a smooth trajectory the quadratic prediction is chosen, and it is
+// third-order accurate: halving the sampling interval divides its error,
+// hence the starting residual (linear in it), by 2^3 = 8. The bounds [5, 13]
+// leave room for the fourth-order term and for residual against distance;
+// a linear prediction would give 4, the last roots 2.
+TEST(ChordCareRoots, ExtrapolatesSmoothDriftWithThirdOrderAccuracy) {
+  const StartingPoints coarse = starts_along_trajectory(2e-3, 150);
+  const StartingPoints fine = starts_along_trajectory(1e-3, 300);
+  std::printf("quadratic starts %d of %d and %d of %d, mean start residual %.3g (2 ms) and %.3g (1 ms), ratio %.2f\n",
+              coarse.quadratic, coarse.accepted, fine.quadratic, fine.accepted, coarse.mean_residual(),
+              fine.mean_residual(), coarse.mean_residual() / fine.mean_residual());
+  EXPECT_GE(coarse.quadratic, coarse.accepted - 3);  // all but the first calls of a history
+  EXPECT_GE(fine.quadratic, fine.accepted - 3);
+  const double ratio = coarse.mean_residual() / fine.mean_residual();
+  EXPECT_GE(ratio, 5.0);
+  EXPECT_LE(ratio, 13.0);
+}
+
+// Where each call's problem is the same one perturbed afresh (measurement
+// noise), extrapolating amplifies the perturbation: for independent
+// perturbations of the roots with variance v, the predictions of degree
+// 0, 1 and 2 miss by 2v, 6v and 20v. The chord then starts from the last
+// roots; the averages of a few calls separate 2v from 6v almost always
+// (bound: 90 % of the calls).
+TEST(ChordCareRoots, StartsFromTheLastRootsWhenTheProblemsAreNoisy) {
+  const rc::SubsystemProblem base = qt::orientation_along_trajectory(0.2);
+  const Mat6 S = input_weight(base);
+  rc::SignFunctionCare<6> sign;
+  rc::ChordCareRoots<6> chord;
+  const rc::CareOptions options;
+  std::mt19937 gen(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int accepted = 0, from_last_roots = 0;
+  for (int k = 0; k < 200; ++k) {
+    Mat6 A = base.A;
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i)
+        if (A(i, j) != 0.0) A(i, j) *= 1.0 + 1e-4 * normal(gen);  // relative noise on the nonzero entries
+    if (!chord.ready()) {
+      ASSERT_TRUE(sign.solve(A, S, base.Q, options).ok());
+      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
+      continue;
+    }
+    const rc::ChordCareReport report = chord.solve(A, S, base.Q, options);
+    if (!report.ok) {
+      ASSERT_TRUE(sign.solve(A, S, base.Q, options).ok());
+      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
+      continue;
+    }
+    ++accepted;
+    from_last_roots += report.prediction_degree == 0;
+  }
+  std::printf("accepted %d of 199, %d from the last roots\n", accepted, from_last_roots);
+  EXPECT_GE(accepted, 150);  // a 1e-4 perturbation is well within the chord's reach
+  EXPECT_GE(from_last_roots, 0.9 * accepted);
+}
+
 // A pair whose difference is not positive definite is not the stabilising
 // and anti-stabilising pair, however small its residuals: remembered the
 // other way round, the exact roots of the same problem are refused.
