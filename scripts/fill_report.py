@@ -32,8 +32,12 @@ says those figures sit at the rounding floor (errors of 1e-16 .. 1e-12, a
 quaternion's norm drift, an adaptive integrator's step count at tight
 tolerances): their last digits change with the compiler, the build type and
 the machine. `--check` compares their numbers to within a factor of 10
-(every other character, and every other column, exactly); the report says
-which figures are marked so.
+(every other character, and every other column, exactly); two numbers
+that are both below the double's relative spacing (DBL_EPSILON, 2.2e-16) in
+magnitude agree whatever their ratio: such an error is smaller than the
+rounding of the result itself, so its digits are noise (a relative error of
+9.3e-17 in one build and 3.6e-18 in another). The report says which figures
+are marked so.
 
 `floor_rounding=COLUMN,COLUMN floor_where=COLUMN:PATTERN` on a block makes
 the cells of the floor_rounding columns rounding figures in the rows that
@@ -82,6 +86,8 @@ def options(text):
     return out
 
 
+# The double's relative spacing: rounding figures below it carry no digit to compare.
+DBL_EPSILON = sys.float_info.epsilon
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -93,7 +99,7 @@ def within_a_decade(old, new):
         return False
     for a, b in zip(NUMBER.findall(old), NUMBER.findall(new)):
         x, y = float(a), float(b)
-        if x == y:
+        if x == y or max(abs(x), abs(y)) < DBL_EPSILON:  # both below the rounding of the result itself
             continue
         if x * y <= 0 or not (math.isfinite(x) and math.isfinite(y)) or max(abs(x), abs(y)) > 10 * min(abs(x), abs(y)):
             return False

@@ -90,9 +90,23 @@ def main():
             ("3e-15", "4496", "2.22e-16", False, "a rounding figure off by more than 10"),
             ("1.11e-16", "4497", "2.22e-16", False, "a column not marked rounding"),
             ("2.22e-16", "4496", "3e-15", False, "a rounding value off by more than 10"),
-            ("-2.22e-16", "4496", "2.22e-16", False, "a rounding figure of the other sign"),
+            ("-4.44e-16", "4496", "2.22e-16", False, "a rounding figure of the other sign"),
         ]:
             report.write_text(rounding_report.format(tag=tag, drift=drift, steps=steps, value=value))
+            r = run("--results", scratch / "results", "--check", report)
+            check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
+
+        # Below the double's relative spacing (2.2e-16) a rounding figure's
+        # digits are noise: two such numbers agree whatever their ratio; one
+        # above it still needs the factor of 10.
+        (csv_dir / "floor.csv").write_text("name,drift,steps\na,9.28e-17,4496\n")
+        for drift, value, agrees, why in [
+            ("3.64e-18", "9.28e-17", True, "two rounding figures below DBL_EPSILON, 25x apart"),
+            ("0", "9.28e-17", True, "an exact zero against a figure below DBL_EPSILON"),
+            ("1.2e-15", "9.28e-17", False, "a rounding figure above DBL_EPSILON, 13x apart"),
+            ("9.28e-17", "1.2e-15", False, "a rounding value above DBL_EPSILON, 13x apart"),
+        ]:
+            report.write_text(rounding_report.format(tag=tag, drift=drift, steps="4496", value=value))
             r = run("--results", scratch / "results", "--check", report)
             check((r.returncode == 0) == agrees, f"--check, {why}: exit {r.returncode}: {r.stderr}")
 
