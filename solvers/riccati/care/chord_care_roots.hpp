@@ -23,8 +23,8 @@
 // quadrotor's trajectory at 1 kHz the starting relative residual is ~4e-10
 // from it, ~2e-7 from the linear one, ~4e-5 from the last roots (6.2, 9.4
 // and 10.6 chord steps per call). Where measurement noise moves each call's
-// problem (the Monte Carlo campaign: starts ~6e-4 away), extrapolating
-// amplifies the noise and the last roots win.
+// problem (the Monte Carlo campaign: starting residuals ~6e-4),
+// extrapolating amplifies the noise and the last roots win.
 // When a step contracts by less than kMaxContraction, L is formed again at
 // the current iterate (a Newton step), at most once per root and call, and
 // only for an operator that has served kMinCallsPerOperator calls (forming
