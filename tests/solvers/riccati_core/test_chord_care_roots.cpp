@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -78,6 +79,25 @@ TEST(ChordCareRoots, QuadrotorTrajectoryRootsEqualTheSignFunctionsAndTheOracles)
   EXPECT_LE(worst_oracle, 1e-12);
 }
 
+// One call as CareRootTracker makes it (care_root_tracker.cpp): the chord
+// when it is ready (a skipped call counts towards its back-off), otherwise,
+// or when it refuses, the sign function, whose roots it remembers. The
+// chord's report when it answered.
+std::optional<rc::ChordCareReport> solve_as_the_tracker_does(rc::ChordCareRoots<6>& chord,
+                                                             rc::SignFunctionCare<6>& sign, const Mat6& A,
+                                                             const Mat6& S, const Mat6& Q) {
+  const rc::CareOptions options;
+  if (chord.ready()) {
+    const rc::ChordCareReport report = chord.solve(A, S, Q, options);
+    if (report.ok) return report;
+  } else {
+    chord.skip();
+  }
+  EXPECT_TRUE(sign.solve(A, S, Q, options).ok());
+  chord.remember(sign.stabilizing(), sign.anti_stabilizing());
+  return std::nullopt;
+}
+
 // The chord's starting points along a trajectory sampled every step_s:
 // per accepted call, the extrapolation's degree and how far the start was
 // (the larger relative residual of the two starting roots).
@@ -91,26 +111,15 @@ struct StartingPoints {
 StartingPoints starts_along_trajectory(double step_s, int calls) {
   rc::SignFunctionCare<6> sign;
   rc::ChordCareRoots<6> chord;
-  const rc::CareOptions options;
   StartingPoints starts;
   for (int k = 0; k < calls; ++k) {
     const rc::SubsystemProblem p = qt::orientation_along_trajectory(step_s * k);
-    const Mat6 S = input_weight(p);
-    if (!chord.ready()) {
-      EXPECT_TRUE(sign.solve(p.A, S, p.Q, options).ok());
-      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
-      continue;
-    }
-    const rc::ChordCareReport report = chord.solve(p.A, S, p.Q, options);
-    if (!report.ok) {
-      EXPECT_TRUE(sign.solve(p.A, S, p.Q, options).ok());
-      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
-      continue;
-    }
+    const auto report = solve_as_the_tracker_does(chord, sign, p.A, input_weight(p), p.Q);
+    if (!report) continue;
     ++starts.accepted;
-    if (report.prediction_degree == 2) {
+    if (report->prediction_degree == 2) {
       ++starts.quadratic;
-      starts.log_residual += std::log(report.start_relative_residual);
+      starts.log_residual += std::log(report->start_relative_residual);
     }
   }
   return starts;
@@ -145,7 +154,6 @@ TEST(ChordCareRoots, StartsFromTheLastRootsWhenTheProblemsAreNoisy) {
   const Mat6 S = input_weight(base);
   rc::SignFunctionCare<6> sign;
   rc::ChordCareRoots<6> chord;
-  const rc::CareOptions options;
   std::mt19937 gen(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   int accepted = 0, from_last_roots = 0;
@@ -154,19 +162,10 @@ TEST(ChordCareRoots, StartsFromTheLastRootsWhenTheProblemsAreNoisy) {
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 6; ++i)
         if (A(i, j) != 0.0) A(i, j) *= 1.0 + 1e-4 * normal(gen);  // relative noise on the nonzero entries
-    if (!chord.ready()) {
-      ASSERT_TRUE(sign.solve(A, S, base.Q, options).ok());
-      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
-      continue;
-    }
-    const rc::ChordCareReport report = chord.solve(A, S, base.Q, options);
-    if (!report.ok) {
-      ASSERT_TRUE(sign.solve(A, S, base.Q, options).ok());
-      chord.remember(sign.stabilizing(), sign.anti_stabilizing());
-      continue;
-    }
+    const auto report = solve_as_the_tracker_does(chord, sign, A, S, base.Q);
+    if (!report) continue;
     ++accepted;
-    from_last_roots += report.prediction_degree == 0;
+    from_last_roots += report->prediction_degree == 0;
   }
   std::printf("accepted %d of 199, %d from the last roots\n", accepted, from_last_roots);
   EXPECT_GE(accepted, 150);  // a 1e-4 perturbation is well within the chord's reach
